@@ -1,0 +1,32 @@
+#include "core/Bodies.hpp"
+
+namespace spall {
+
+Index Bodies::add(const BodySpec& s) {
+  const auto k = static_cast<Index>(size());
+  x.push_back(s.x);
+  v.push_back(s.v);
+  f.push_back(Vec3::Zero());
+  x0.push_back(s.x);
+  m.push_back(s.mass);
+  r.push_back(s.radius);
+  material.push_back(s.material);
+  blocked.push_back(s.blocked);
+  group.push_back(s.group);
+  id.push_back(s.id >= 0 ? s.id : (id.empty() ? 0 : id.back() + 1));
+  return k;
+}
+
+void Bodies::reserve(std::size_t n) {
+  x.reserve(n), v.reserve(n), f.reserve(n), x0.reserve(n), m.reserve(n), r.reserve(n);
+  material.reserve(n), blocked.reserve(n), group.reserve(n), id.reserve(n);
+}
+
+std::vector<Index> Bodies::tools() const {
+  std::vector<Index> t;
+  for (std::size_t k = 0; k < size(); ++k)
+    if (group[k] != BodyGroup::Particle) t.push_back(static_cast<Index>(k));
+  return t;
+}
+
+} // namespace spall

@@ -1,0 +1,34 @@
+#pragma once
+// Structure-of-arrays storage for all spherical bodies (particles, indenter, projectile).
+#include "core/Types.hpp"
+#include <vector>
+
+namespace spall {
+
+struct BodySpec {
+  Vec3 x = Vec3::Zero(), v = Vec3::Zero();
+  double mass = 0, radius = 0;
+  std::int32_t material = 0;
+  std::uint8_t blocked = kFreeDof;
+  BodyGroup group = BodyGroup::Particle;
+  BodyId id = -1; // -1: next free id
+};
+
+struct Bodies {
+  std::vector<Vec3> x, v;   // committed state
+  std::vector<Vec3> f;      // total force at the start of the last step (for output)
+  std::vector<Vec3> x0;     // reference position (for displacement output)
+  std::vector<double> m, r; // mass, radius
+  std::vector<std::int32_t> material;
+  std::vector<std::uint8_t> blocked; // BlockedDof bits
+  std::vector<BodyGroup> group;
+  std::vector<BodyId> id;
+
+  std::size_t size() const { return x.size(); }
+  Index add(const BodySpec& s);
+  void reserve(std::size_t n);
+  // Indices of bodies that are not microstructure particles (indenter, projectile, ...).
+  std::vector<Index> tools() const;
+};
+
+} // namespace spall

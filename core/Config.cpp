@@ -1,0 +1,217 @@
+#include "core/Config.hpp"
+#include "core/Error.hpp"
+#include "core/Json.hpp"
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace spall {
+
+namespace {
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+std::string numberText(double x) {
+  std::ostringstream o;
+  o.precision(12);
+  o << x;
+  return o.str();
+}
+
+bool parseDouble(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(s.c_str(), &end);
+  return errno == 0 && end == s.c_str() + s.size() && std::isfinite(out);
+}
+} // namespace
+
+bool Range::contains(double x) const {
+  return (loOpen ? x > lo : x >= lo) && (hiOpen ? x < hi : x <= hi);
+}
+
+std::string Range::describe() const {
+  const bool lowInf = std::isinf(lo), highInf = std::isinf(hi);
+  if (!lowInf && highInf) return std::string(loOpen ? "> " : ">= ") + numberText(lo);
+  if (lowInf && !highInf) return std::string(hiOpen ? "< " : "<= ") + numberText(hi);
+  return std::string("in ") + (loOpen ? "(" : "[") + numberText(lo) + ", " + numberText(hi) +
+         (hiOpen ? ")" : "]");
+}
+
+Config Config::fromFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("cannot read scene file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return fromString(ss.str(), path);
+}
+
+Config Config::fromString(const std::string& text, const std::string& origin) {
+  Config c;
+  std::istringstream in(text);
+  std::string line, section;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const auto cut = line.find_first_of(";#");
+    line = trim(cut == std::string::npos ? line : line.substr(0, cut));
+    const std::string where = origin + ":" + std::to_string(n);
+    if (line.empty()) continue;
+    if (line.front() == '[') {
+      if (line.back() != ']' || line.size() < 3)
+        throw ConfigError(where + ": malformed section header '" + line + "'");
+      section = trim(line.substr(1, line.size() - 2));
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) throw ConfigError(where + ": expected 'key = value', got '" + line + "'");
+    if (section.empty()) throw ConfigError(where + ": key outside any [section]");
+    const std::string key = trim(line.substr(0, eq));
+    if (key.empty()) throw ConfigError(where + ": empty key");
+    c.setValue(section + "." + key, trim(line.substr(eq + 1)), where);
+  }
+  return c;
+}
+
+void Config::set(const std::string& assignment, const std::string& origin) {
+  const auto eq = assignment.find('=');
+  const std::string key = trim(assignment.substr(0, eq));
+  if (eq == std::string::npos || key.find('.') == std::string::npos || key.front() == '.')
+    throw ConfigError(origin + ": expected section.key=value, got '" + assignment + "'");
+  setValue(key, trim(assignment.substr(eq + 1)), origin);
+}
+
+void Config::setValue(const std::string& key, const std::string& value, const std::string& origin) {
+  entries_[key] = Entry{value, origin};
+}
+
+void Config::merge(const Config& other) {
+  for (const auto& [k, e] : other.entries_) entries_[k] = Entry{e.value, e.origin};
+}
+
+bool Config::hasSection(const std::string& section) const {
+  const auto it = entries_.lower_bound(section + ".");
+  return it != entries_.end() && it->first.rfind(section + ".", 0) == 0;
+}
+
+std::vector<std::string> Config::sectionsWithPrefix(const std::string& prefix) const {
+  std::vector<std::string> out;
+  for (const auto& [k, e] : entries_) {
+    if (k.rfind(prefix, 0) != 0) continue;
+    const std::string s = k.substr(0, k.rfind('.'));
+    if (s.size() > prefix.size() && (out.empty() || out.back() != s)) out.push_back(s);
+  }
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+void Config::fail(const std::string& key, const std::string& what) const {
+  const auto it = entries_.find(key);
+  const std::string where = it == entries_.end() ? "" : it->second.origin + ": ";
+  throw ConfigError(where + key + ": " + what);
+}
+
+std::optional<std::string> Config::take(const std::string& key, const std::string& def,
+                                        const std::string& doc) {
+  docs_.push_back({key, def, doc});
+  const auto it = entries_.find(key);
+  if (it == entries_.end()) {
+    effective_[key] = def;
+    return std::nullopt;
+  }
+  it->second.used = true;
+  effective_[key] = it->second.value;
+  return it->second.value;
+}
+
+double Config::real(const std::string& key, double def, Range r, const std::string& doc) {
+  const auto v = take(key, numberText(def), doc);
+  if (!v) return def;
+  double x;
+  if (!parseDouble(*v, x)) fail(key, "'" + *v + "' is not a number");
+  if (!r.contains(x)) fail(key, *v + " is out of range (must be " + r.describe() + ")");
+  return x;
+}
+
+double Config::requiredReal(const std::string& key, Range r, const std::string& doc) {
+  if (!has(key)) throw ConfigError(key + ": required value missing (" + doc + ")");
+  return real(key, 0, r, doc);
+}
+
+std::int64_t Config::integer(const std::string& key, std::int64_t def, Range r,
+                             const std::string& doc) {
+  const auto v = take(key, std::to_string(def), doc);
+  if (!v) return def;
+  char* end = nullptr;
+  errno = 0;
+  const long long x = std::strtoll(v->c_str(), &end, 10);
+  if (v->empty() || errno != 0 || end != v->c_str() + v->size())
+    fail(key, "'" + *v + "' is not an integer");
+  if (!r.contains(static_cast<double>(x)))
+    fail(key, *v + " is out of range (must be " + r.describe() + ")");
+  return x;
+}
+
+bool Config::boolean(const std::string& key, bool def, const std::string& doc) {
+  const auto v = take(key, def ? "true" : "false", doc);
+  if (!v) return def;
+  if (*v == "true" || *v == "yes" || *v == "1" || *v == "on") return true;
+  if (*v == "false" || *v == "no" || *v == "0" || *v == "off") return false;
+  fail(key, "'" + *v + "' is not a boolean (use true or false)");
+}
+
+std::string Config::text(const std::string& key, const std::string& def, const std::string& doc) {
+  return take(key, def, doc).value_or(def);
+}
+
+std::string Config::choice(const std::string& key, const std::string& def,
+                           const std::vector<std::string>& options, const std::string& doc) {
+  const std::string v = text(key, def, doc);
+  if (std::find(options.begin(), options.end(), v) == options.end()) {
+    std::string list;
+    for (const auto& o : options) list += (list.empty() ? "" : ", ") + o;
+    fail(key, "'" + v + "' is not one of: " + list);
+  }
+  return v;
+}
+
+std::vector<std::string> Config::words(const std::string& key, const std::string& def,
+                                       const std::string& doc) {
+  std::string v = text(key, def, doc);
+  std::replace(v.begin(), v.end(), ',', ' ');
+  std::istringstream in(v);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+Vec3 Config::vec3(const std::string& key, const Vec3& def, const std::string& doc) {
+  const auto w = words(key, numberText(def.x()) + " " + numberText(def.y()) + " " + numberText(def.z()), doc);
+  Vec3 out;
+  if (w.size() != 3) fail(key, "expected three numbers 'x y z'");
+  for (int k = 0; k < 3; ++k)
+    if (!parseDouble(w[k], out[k])) fail(key, "'" + w[k] + "' is not a number");
+  return out;
+}
+
+std::optional<double> Config::realOrAuto(const std::string& key, Range r, const std::string& doc) {
+  if (!has(key) || entries_.at(key).value == "auto") {
+    take(key, "auto", doc);
+    return std::nullopt;
+  }
+  return real(key, 0, r, doc);
+}
+
+void Config::checkAllUsed() const {
+  for (const auto& [k, e] : entries_)
+    if (!e.used)
+      throw ConfigError(e.origin + ": unknown key '" + k +
+                        "' (misspelt, or an engine that is not in engines.list?)");
+}
+
+} // namespace spall

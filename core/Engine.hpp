@@ -1,0 +1,78 @@
+#pragma once
+// Engine interfaces (DESIGN.md "Two kinds of engine").
+//
+// A step engine runs once per time step at its stage. A force engine adds forces for a given
+// (possibly trial) state; the integrator evaluates all force engines, in list order within
+// Stage::Force then Stage::AfterForce, at every stage of its scheme. Force engines also get a
+// once-per-step call (commit) after the integrator, where history may change (bond rupture).
+#include "core/Types.hpp"
+#include <map>
+#include <string>
+
+namespace spall {
+
+class Scene;
+
+enum class Stage : int {
+  BeforeForce = 0, // collider
+  Force = 1,       // bond force, Hertz law, external loads
+  AfterForce = 2,  // damper: reads the summed force
+  Integrate = 3,   // integrator
+  AfterStep = 4,   // rupture commit, controllers
+  Output = 5       // recorders
+};
+const char* stageName(Stage s);
+
+// Energy terms by name; total = kinetic + potential - external + dissipated stays constant.
+struct EnergyLedger {
+  std::map<std::string, double> potential;   // stored: bond, contact
+  std::map<std::string, double> dissipated;  // lost: damping, fracture
+  std::map<std::string, double> externalWork; // done on the system by loads
+};
+
+// A view of the state at which forces are evaluated.
+struct State {
+  const Vec3* x;
+  const Vec3* v;
+  double t;
+};
+
+class Engine {
+public:
+  virtual ~Engine() = default;
+  virtual Stage stage() const = 0;
+  // Once, after all engines are in the scene and before the first step; in stage order.
+  virtual void setup(Scene&) {}
+  // Once per step at stage(); for force engines: after the integrator (Stage::AfterStep).
+  virtual void step(Scene&) {}
+  // Once at the end of the run (flush output).
+  virtual void finish(Scene&) {}
+  // Energy bookkeeping on the committed state.
+  virtual void reportEnergy(const Scene&, EnergyLedger&) const {}
+  // Results to merge into summary.json (key -> JSON value text).
+  virtual void reportSummary(const Scene&, std::map<std::string, std::string>&) const {}
+
+  const std::string& label() const { return label_; }
+  void setLabel(std::string l) { label_ = std::move(l); }
+
+private:
+  std::string label_;
+};
+
+class ForceEngine : public Engine {
+public:
+  Stage stage() const override { return Stage::AfterStep; }
+  // Stage::Force or Stage::AfterForce.
+  virtual Stage forceStage() const { return Stage::Force; }
+  // Adds forces for state s into f (size = number of bodies). Must be a pure function of s and
+  // per-step data, with a fixed summation order per body.
+  virtual void addForces(const Scene& scene, const State& s, Vec3* f) = 0;
+  // The integrator tells how much weight (seconds) the last evaluation carries in its update, so
+  // power-like quantities (damping, external work) can be integrated consistently with the scheme.
+  virtual void acceptEvaluation(double /*weightSeconds*/) {}
+  // Adds an upper bound of this engine's stiffness to a Gershgorin row sum of M^-1/2 K M^-1/2
+  // (units 1/s^2), used for the critical time step.
+  virtual void addStiffness(const Scene&, std::vector<double>& /*rowSum*/) const {}
+};
+
+} // namespace spall

@@ -1,0 +1,85 @@
+#include "core/Microstructure.hpp"
+#include "core/Error.hpp"
+#include <algorithm>
+#include <cmath>
+
+namespace spall {
+
+LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId) {
+  if ((spec.size.array() <= 0).any()) throw ConfigError("lattice box sizes must be positive");
+  if (!(spec.porosity >= 0 && spec.porosity < 1))
+    throw ConfigError("porosity " + std::to_string(spec.porosity) + " must be in [0, 1)");
+  const Material& mat = scene.material(spec.material);
+  LatticeReport rep;
+  // MODEL §1: a = cbrt(V / N) from a target count, else a = 2R.
+  if (spec.count > 0) rep.spacing = std::cbrt(spec.size.prod() / static_cast<double>(spec.count));
+  else if (spec.radius > 0) rep.spacing = 2 * spec.radius;
+  else throw ConfigError("lattice needs a positive particle count or radius");
+  for (int d = 0; d < 3; ++d) {
+    rep.cells[d] = std::max(1, static_cast<int>(std::lround(spec.size[d] / rep.spacing)));
+  }
+  const auto [nx, ny, nz] = rep.cells;
+  rep.sites = static_cast<std::size_t>(nx) * ny * nz;
+  if (rep.sites > 50'000'000) throw ConfigError("lattice would have more than 5e7 sites");
+  rep.radius = rep.spacing / 2;
+  const double a = rep.spacing;
+
+  // MODEL §2: delete the first round(p N) sites of a seeded permutation (nested in p).
+  rep.deleted = static_cast<std::size_t>(std::llround(spec.porosity * static_cast<double>(rep.sites)));
+  std::vector<std::uint8_t> present(rep.sites, 1);
+  if (rep.deleted > 0) {
+    Rng rng(spec.seed);
+    const auto perm = rng.permutation(static_cast<std::uint32_t>(rep.sites));
+    for (std::size_t k = 0; k < rep.deleted; ++k) present[perm[k]] = 0;
+  }
+  rep.particles = rep.sites - rep.deleted;
+  rep.porosity = static_cast<double>(rep.deleted) / static_cast<double>(rep.sites);
+
+  auto site = [&](int ix, int iy, int iz) {
+    return static_cast<std::size_t>(ix) + static_cast<std::size_t>(nx) * (iy + static_cast<std::size_t>(ny) * iz);
+  };
+  std::vector<Index> bodyOf(rep.sites, -1);
+  Bodies& b = scene.bodies;
+  rep.firstBody = b.size();
+  b.reserve(b.size() + rep.particles);
+  const double mass = mat.rho * a * a * a; // MODEL §1: each cell carries its material
+  for (int iz = 0; iz < nz; ++iz)
+    for (int iy = 0; iy < ny; ++iy)
+      for (int ix = 0; ix < nx; ++ix) {
+        const std::size_t s = site(ix, iy, iz);
+        if (!present[s]) continue;
+        BodySpec p;
+        p.x = spec.origin + a * Vec3(ix + 0.5, iy + 0.5, iz + 0.5);
+        p.mass = mass;
+        p.radius = rep.radius;
+        p.material = spec.material;
+        p.id = firstId + static_cast<BodyId>(s);
+        bodyOf[s] = b.add(p);
+      }
+  if (!spec.bonds) return rep;
+
+  // MODEL §3: bond every present pair of the 26 neighbours; walk the 13 forward directions.
+  scene.bonds.i.reserve(scene.bonds.size() + 13 * rep.particles);
+  for (int iz = 0; iz < nz; ++iz)
+    for (int iy = 0; iy < ny; ++iy)
+      for (int ix = 0; ix < nx; ++ix) {
+        const Index me = bodyOf[site(ix, iy, iz)];
+        if (me < 0) continue;
+        for (int dz = 0; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const bool forward = dz > 0 || (dz == 0 && (dy > 0 || (dy == 0 && dx > 0)));
+              const int jx = ix + dx, jy = iy + dy, jz = iz + dz;
+              if (!forward || jx < 0 || jy < 0 || jx >= nx || jy >= ny || jz >= nz) continue;
+              const Index other = bodyOf[site(jx, jy, jz)];
+              if (other < 0) continue;
+              const int cls = std::abs(dx) + std::abs(dy) + std::abs(dz); // 1 face, 2 edge, 3 corner
+              // b0 from the stored positions, so every bond starts exactly relaxed.
+              scene.bonds.add(me, other, (b.x[other] - b.x[me]).norm());
+              ++rep.bondsByClass[cls - 1];
+            }
+      }
+  return rep;
+}
+
+} // namespace spall

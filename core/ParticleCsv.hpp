@@ -1,0 +1,22 @@
+#pragma once
+// Spheres from a CSV file (packings made elsewhere): header with columns
+// x,y,z,vx,vy,vz,radius,material,fixed (any order; extra columns ignored), SI units.
+#include "core/Scene.hpp"
+#include <string>
+
+namespace spall {
+
+struct ParticleCsvSpec {
+  std::string path;
+  double bondDistance = 0;  // bond every pair closer than this centre distance [m]; 0: no bonds
+  bool cubeMass = false;    // mass rho (2r)^3 like lattice cells, instead of a solid sphere
+};
+
+struct ParticleCsvReport {
+  std::size_t particles = 0, bonds = 0, fixed = 0;
+};
+
+// Throws ConfigError (with file:line) for unreadable files, missing columns or bad values.
+ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec);
+
+} // namespace spall

@@ -1,0 +1,49 @@
+#pragma once
+// One run of a scene described by a configuration: builds it, runs it with a progress line, and
+// writes final.csv and summary.json (every parameter, seed, version, git hash, wall time) next to
+// the engines' own outputs. All configuration errors are raised by the constructor, before the
+// output directory is touched.
+#include "core/Config.hpp"
+#include "core/Parallel.hpp"
+#include "core/SceneFile.hpp"
+#include <functional>
+#include <map>
+#include <memory>
+
+namespace spall {
+
+struct RunOptions {
+  int threads = 0;                  // 0: all cores
+  std::vector<std::string> plugins; // extra plugin libraries (--plugin)
+  bool progress = true;             // progress line on a terminal
+};
+
+class Runner {
+public:
+  Runner(Config& cfg, const RunOptions& opt, Registry& reg = Registry::global());
+  Scene& scene() { return scene_; }
+  const BuildReport& build() const { return build_; }
+  const std::string& outputDir() const { return scene_.outputDir; }
+  // setup, steps until run.steps / run.duration or a stop request, finish, final.csv.
+  void execute();
+  // summary.json: parameters, run facts, engine reports and `extra` (JSON values).
+  void writeSummary(const std::map<std::string, std::string>& extra = {}) const;
+  double wallSeconds() const { return wall_; }
+  // Scene-specific fields for the progress line (e.g. load and depth).
+  std::function<std::string(const Scene&)> progressExtra;
+
+private:
+  Config& cfg_;
+  std::unique_ptr<ThreadLimit> threads_;
+  Scene scene_;
+  BuildReport build_;
+  std::int64_t steps_ = 0;
+  std::optional<double> duration_;
+  std::uint64_t seed_ = 0;
+  bool progress_;
+  double wall_ = 0;
+};
+
+void writeFinalCsv(const Scene& s, const std::string& path);
+
+} // namespace spall

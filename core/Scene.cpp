@@ -1,0 +1,100 @@
+#include "core/Scene.hpp"
+#include "core/Error.hpp"
+#include <algorithm>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace spall {
+
+const char* stageName(Stage s) {
+  switch (s) {
+  case Stage::BeforeForce: return "before-force";
+  case Stage::Force: return "force";
+  case Stage::AfterForce: return "after-force";
+  case Stage::Integrate: return "integrate";
+  case Stage::AfterStep: return "after-step";
+  case Stage::Output: return "output";
+  }
+  return "?";
+}
+
+void Scene::addEngine(std::unique_ptr<Engine> e) {
+  if (isSetUp_) throw ConfigError("engines must be added before the scene is set up");
+  engines_.push_back(std::move(e));
+}
+
+void Scene::setup() {
+  stepOrder_.clear();
+  forceEngines_.clear();
+  for (auto& e : engines_) {
+    stepOrder_.push_back(e.get());
+    if (auto* fe = dynamic_cast<ForceEngine*>(e.get())) forceEngines_.push_back(fe);
+  }
+  // The user writes the thesis's order; stages make it unambiguous (stable within a stage).
+  std::stable_sort(stepOrder_.begin(), stepOrder_.end(),
+                   [](Engine* a, Engine* b) { return a->stage() < b->stage(); });
+  std::stable_sort(forceEngines_.begin(), forceEngines_.end(), [](auto* a, auto* b) {
+    return a->forceStage() < b->forceStage();
+  });
+  const auto integrators = std::count_if(stepOrder_.begin(), stepOrder_.end(),
+                                         [](Engine* e) { return e->stage() == Stage::Integrate; });
+  if (integrators != 1)
+    throw ConfigError("engines.list needs exactly one integrator (rk4 or velocity_verlet), found " +
+                      std::to_string(integrators));
+  // Setup in an order where engines can rely on earlier stages: collider before integrator.
+  std::vector<Engine*> setupOrder = stepOrder_;
+  std::stable_sort(setupOrder.begin(), setupOrder.end(), [](Engine* a, Engine* b) {
+    auto key = [](Engine* e) {
+      auto* fe = dynamic_cast<ForceEngine*>(e);
+      return fe ? fe->forceStage() : e->stage();
+    };
+    return key(a) < key(b);
+  });
+  for (auto* e : setupOrder) e->setup(*this);
+  isSetUp_ = true;
+}
+
+void Scene::step() {
+  auto it = stepOrder_.begin();
+  for (; it != stepOrder_.end() && (*it)->stage() <= Stage::Integrate; ++it) (*it)->step(*this);
+  ++stepIndex;
+  time += dt;
+  for (; it != stepOrder_.end(); ++it) (*it)->step(*this);
+}
+
+void Scene::finish() {
+  for (auto* e : stepOrder_) e->finish(*this);
+}
+
+void Scene::evaluateForces(const State& s, std::vector<Vec3>& f) {
+  f.resize(bodies.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, f.size(), 4096), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) f[k].setZero();
+  });
+  for (auto* e : forceEngines_) e->addForces(*this, s, f.data());
+}
+
+void Scene::acceptEvaluation(double weightSeconds) {
+  for (auto* e : forceEngines_) e->acceptEvaluation(weightSeconds);
+}
+
+double Scene::kineticEnergy() const {
+  double k = 0; // serial: a fixed summation order, so energies are thread-count independent
+  for (std::size_t n = 0; n < bodies.size(); ++n) k += 0.5 * bodies.m[n] * bodies.v[n].squaredNorm();
+  return k;
+}
+
+EnergyLedger Scene::energy() const {
+  EnergyLedger l;
+  l.potential["kinetic"] = kineticEnergy();
+  for (auto& e : engines_) e->reportEnergy(*this, l);
+  return l;
+}
+
+const Material& Scene::material(std::int32_t id) const {
+  if (id < 0 || static_cast<std::size_t>(id) >= materials.size())
+    throw ConfigError("material id " + std::to_string(id) + " is not defined");
+  return materials[static_cast<std::size_t>(id)];
+}
+
+} // namespace spall

@@ -1,0 +1,30 @@
+#pragma once
+// Builds a scene from a configuration (the scene-file format documented in README.md):
+//   [material.N]      material N (E nu rho gamma lambda); material.0 defaults to YSZ (MODEL §1)
+//   [lattice]         a bonded porous block (core/Microstructure)
+//   [particles_csv]   spheres from a CSV file (core/ParticleCsv)
+//   [sphere.NAME]     single spheres: indenter, projectile, ...
+//   [engines] list    the ordered engine list; each engine's parameters in its own section
+#include "core/Config.hpp"
+#include "core/Microstructure.hpp"
+#include "core/Registry.hpp"
+#include "core/Scene.hpp"
+#include <map>
+#include <optional>
+#include <string>
+
+namespace spall {
+
+struct BuildReport {
+  std::optional<LatticeReport> lattice;
+  std::map<std::string, Index> spheres; // name -> body index
+  std::map<std::string, std::string> summary; // JSON values for summary.json
+};
+
+void readMaterials(Config& c, Scene& s);
+// Bodies and bonds from the generator sections (materials must be read first).
+BuildReport buildBodies(Config& c, Scene& s, std::uint64_t seed);
+// Creates the engines of engines.list ("type" or "type:label"; parameters in section label).
+void buildEngines(Config& c, Scene& s, const Registry& r);
+
+} // namespace spall

@@ -1,0 +1,145 @@
+#include "engines/BondForce.hpp"
+#include "core/Error.hpp"
+#include "core/Json.hpp"
+#include "core/Parallel.hpp"
+#include "core/Scene.hpp"
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <tuple>
+
+namespace spall {
+
+using std::numbers::pi;
+
+double BondLaw::force(double u) const {
+  if (u < 0) return k0 * u;                             // linear compression branch (MODEL §3)
+  if (u <= delta) return aSigma * std::sin(pi * u / delta); // eq. 4.14
+  return 0;                                             // past rupture: never repulsive
+}
+
+double BondLaw::energy(double u) const {
+  if (u < 0) return 0.5 * k0 * u * u;
+  if (u <= delta) return aSigma * delta / pi * (1 - std::cos(pi * u / delta));
+  return ruptureEnergy();
+}
+
+BondLaw makeBondLaw(double area, double E, double gamma, double lambda) {
+  BondLaw l;
+  const double sigma = std::sqrt(gamma * E / (2 * lambda));           // eq. 4.11
+  l.delta = std::sqrt(pi * pi * gamma * lambda / (2 * E));            // eq. 4.12
+  l.aSigma = area * sigma;
+  l.k0 = l.aSigma * pi / l.delta; // = A_B E / lambda (Hooke, eq. 4.9)
+  return l;
+}
+
+BondForce::BondForce(Params& p) {
+  const auto l = p.choice("lambda", "atomic", {"atomic", "pair_distance"},
+                          "length in sigma* and delta: the material's atomic bond length (MODEL "
+                          "§3 default) or each bond's equilibrium length");
+  lambda_ = l == "atomic" ? Lambda::Atomic : Lambda::PairDistance;
+}
+
+void BondForce::setup(Scene& s) {
+  const Bonds& b = s.bonds;
+  const Bodies& bd = s.bodies;
+  std::map<std::tuple<double, double, double, double>, std::uint32_t> index;
+  lawOf_.resize(b.size());
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    // A bond between two materials takes the weaker one (lower sigma*): the interface fails first.
+    const Material& mi = s.material(bd.material[b.i[k]]);
+    const Material& mj = s.material(bd.material[b.j[k]]);
+    const Material& m = mi.gamma * mi.E / mi.lambda <= mj.gamma * mj.E / mj.lambda ? mi : mj;
+    const double diameter = bd.r[b.i[k]] + bd.r[b.j[k]]; // A_B = (2R)^2 for equal spheres
+    const double lambda = lambda_ == Lambda::Atomic ? m.lambda : b.b0[k];
+    const auto key = std::make_tuple(diameter * diameter, m.E, m.gamma, lambda);
+    auto [it, fresh] = index.emplace(key, static_cast<std::uint32_t>(laws_.size()));
+    if (fresh) laws_.push_back(makeBondLaw(diameter * diameter, m.E, m.gamma, lambda));
+    lawOf_[k] = it->second;
+  }
+  bondForce_.assign(b.size(), Vec3::Zero());
+  byBody_.build(bd.size(), b.i, b.j);
+  broken_ = b.countBroken();
+  fractureEnergy_ = 0;
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (!b.intact[k]) fractureEnergy_ += law(k).ruptureEnergy();
+}
+
+void BondForce::addForces(const Scene& s, const State& st, Vec3* f) {
+  const Bonds& b = s.bonds;
+  parallelFor(b.size(), [&](std::size_t k) {
+    if (!b.intact[k]) {
+      bondForce_[k].setZero();
+      return;
+    }
+    const Vec3 d = st.x[b.j[k]] - st.x[b.i[k]];
+    const double len = d.norm();
+    bondForce_[k] = (law(k).force(len - b.b0[k]) / len) * d; // eq. 4.7: u = |xj - xi| - b0
+  }, 4096);
+  // Fixed-order gather per body: independent of the thread count.
+  parallelFor(s.bodies.size(), [&](std::size_t n) {
+    Vec3 sum = Vec3::Zero();
+    for (auto e = byBody_.start[n]; e < byBody_.start[n + 1]; ++e) {
+      const auto ent = byBody_.entry[e];
+      sum += Csr::sign(ent) * bondForce_[Csr::interaction(ent)];
+    }
+    f[n] += sum;
+  }, 1024);
+}
+
+void BondForce::step(Scene& s) {
+  Bonds& b = s.bonds;
+  const auto& x = s.bodies.x;
+  // Find breaks in parallel per fixed chunk, then commit serially in bond order.
+  constexpr std::size_t chunk = 16384;
+  const std::size_t nChunks = (b.size() + chunk - 1) / chunk;
+  std::vector<std::vector<std::uint32_t>> found(nChunks);
+  parallelFor(nChunks, [&](std::size_t c) {
+    for (std::size_t k = c * chunk; k < std::min(b.size(), (c + 1) * chunk); ++k)
+      if (b.intact[k] && (x[b.j[k]] - x[b.i[k]]).norm() - b.b0[k] > law(k).delta)
+        found[c].push_back(static_cast<std::uint32_t>(k));
+  }, 1);
+  for (const auto& list : found)
+    for (auto k : list) {
+      b.intact[k] = 0;
+      b.breakStep[k] = s.stepIndex;
+      ++broken_;
+      fractureEnergy_ += law(k).ruptureEnergy();
+      s.ruptures.push_back({s.stepIndex, s.time, k, s.bodies.id[b.i[k]], s.bodies.id[b.j[k]],
+                            0.5 * (x[b.i[k]] + x[b.j[k]]), "tension"});
+    }
+}
+
+void BondForce::addStiffness(const Scene& s, std::vector<double>& rowSum) const {
+  const Bonds& b = s.bonds;
+  const auto& m = s.bodies.m;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    if (!b.intact[k]) continue;
+    const double kk = law(k).k0, mi = m[b.i[k]], mj = m[b.j[k]], cross = kk / std::sqrt(mi * mj);
+    rowSum[b.i[k]] += kk / mi + cross;
+    rowSum[b.j[k]] += kk / mj + cross;
+  }
+}
+
+void BondForce::reportEnergy(const Scene& s, EnergyLedger& l) const {
+  const Bonds& b = s.bonds;
+  const auto& x = s.bodies.x;
+  double u = 0;
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (b.intact[k]) u += law(k).energy((x[b.j[k]] - x[b.i[k]]).norm() - b.b0[k]);
+  l.potential["bond"] += u;
+  l.dissipated["fracture"] += fractureEnergy_;
+}
+
+void BondForce::reportSummary(const Scene& s, std::map<std::string, std::string>& out) const {
+  out["bonds_total"] = std::to_string(s.bonds.size());
+  out["bonds_broken"] = std::to_string(broken_);
+  out["bond_lambda"] = json::quote(lambda_ == Lambda::Atomic ? "atomic" : "pair_distance");
+  if (!laws_.empty()) {
+    out["bond_sigma_A_N"] = json::number(laws_[0].aSigma);
+    out["bond_delta_m"] = json::number(laws_[0].delta);
+    out["bond_k0_N_per_m"] = json::number(laws_[0].k0);
+  }
+}
+
+} // namespace spall

@@ -1,0 +1,98 @@
+#include "engines/HertzLaw.hpp"
+#include "core/Error.hpp"
+#include "core/Parallel.hpp"
+#include "core/Scene.hpp"
+#include "engines/Collider.hpp"
+#include <cmath>
+
+namespace spall {
+
+HertzLaw::HertzLaw(Params& p)
+    : stiffnessOverlap_(p.real("dt_overlap", 0.05, Range::positive(),
+                               "overlap / R* assumed when bounding contact stiffness for the "
+                               "critical time step [-]")) {}
+
+void HertzLaw::setup(Scene& s) {
+  if (!s.find<Collider>()) throw ConfigError("hertz_law needs a collider in engines.list");
+  nMat_ = s.materials.size();
+  eStarTable_.resize(nMat_ * nMat_);
+  for (std::size_t a = 0; a < nMat_; ++a)
+    for (std::size_t b = 0; b < nMat_; ++b) {
+      const Material &ma = s.materials[a], &mb = s.materials[b];
+      eStarTable_[a * nMat_ + b] = 1 / ((1 - ma.nu * ma.nu) / ma.E + (1 - mb.nu * mb.nu) / mb.E);
+    }
+}
+
+double HertzLaw::eStar(const Scene& s, std::size_t p) const {
+  const auto& mat = s.bodies.material;
+  return eStarTable_[mat[s.contacts.i[p]] * nMat_ + mat[s.contacts.j[p]]];
+}
+
+Vec3 HertzLaw::pairForce(const Scene& s, const Vec3* x, std::size_t p) const {
+  const Index i = s.contacts.i[p], j = s.contacts.j[p];
+  const Vec3 d = x[j] - x[i];
+  const double dist = d.norm(), ri = s.bodies.r[i], rj = s.bodies.r[j];
+  const double overlap = ri + rj - dist;
+  if (overlap <= 0) return Vec3::Zero();
+  const double rStar = ri * rj / (ri + rj);
+  const double f = 4.0 / 3.0 * eStar(s, p) * std::sqrt(rStar) * overlap * std::sqrt(overlap); // eq. 4.6
+  return (-f / dist) * d;
+}
+
+void HertzLaw::addForces(const Scene& s, const State& st, Vec3* f) {
+  const auto& c = s.contacts;
+  pairForce_.resize(c.size());
+  parallelFor(c.size(), [&](std::size_t p) { pairForce_[p] = pairForce(s, st.x, p); }, 4096);
+  parallelFor(s.bodies.size(), [&](std::size_t n) {
+    Vec3 sum = Vec3::Zero();
+    for (auto e = c.byBody.start[n]; e < c.byBody.start[n + 1]; ++e)
+      sum += Csr::sign(c.byBody.entry[e]) * pairForce_[Csr::interaction(c.byBody.entry[e])];
+    f[n] += sum;
+  }, 1024);
+}
+
+Vec3 HertzLaw::contactForceOn(const Scene& s, Index body) const {
+  const auto& c = s.contacts;
+  Vec3 sum = Vec3::Zero();
+  for (auto e = c.byBody.start[body]; e < c.byBody.start[body + 1]; ++e)
+    sum += Csr::sign(c.byBody.entry[e]) * pairForce(s, s.bodies.x.data(), Csr::interaction(c.byBody.entry[e]));
+  return sum;
+}
+
+std::size_t HertzLaw::contactsOf(const Scene& s, Index body) const {
+  const auto& c = s.contacts;
+  std::size_t n = 0;
+  for (auto e = c.byBody.start[body]; e < c.byBody.start[body + 1]; ++e)
+    n += pairForce(s, s.bodies.x.data(), Csr::interaction(c.byBody.entry[e])).squaredNorm() > 0;
+  return n;
+}
+
+void HertzLaw::addStiffness(const Scene& s, std::vector<double>& rowSum) const {
+  // dF/dd = 2 E* sqrt(R* d), bounded at the assumed overlap d = dt_overlap R*.
+  const auto& c = s.contacts;
+  const auto& b = s.bodies;
+  for (std::size_t p = 0; p < c.size(); ++p) {
+    const Index i = c.i[p], j = c.j[p];
+    const double rStar = b.r[i] * b.r[j] / (b.r[i] + b.r[j]);
+    const double k = 2 * eStar(s, p) * rStar * std::sqrt(stiffnessOverlap_);
+    const double cross = k / std::sqrt(b.m[i] * b.m[j]);
+    rowSum[i] += k / b.m[i] + cross;
+    rowSum[j] += k / b.m[j] + cross;
+  }
+}
+
+void HertzLaw::reportEnergy(const Scene& s, EnergyLedger& l) const {
+  const auto& c = s.contacts;
+  const auto& b = s.bodies;
+  double u = 0;
+  for (std::size_t p = 0; p < c.size(); ++p) {
+    const Index i = c.i[p], j = c.j[p];
+    const double overlap = b.r[i] + b.r[j] - (b.x[j] - b.x[i]).norm();
+    if (overlap <= 0) continue;
+    const double rStar = b.r[i] * b.r[j] / (b.r[i] + b.r[j]);
+    u += 8.0 / 15.0 * eStar(s, p) * std::sqrt(rStar) * std::pow(overlap, 2.5); // MODEL §4
+  }
+  l.potential["contact"] += u;
+}
+
+} // namespace spall

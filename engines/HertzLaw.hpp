@@ -1,0 +1,33 @@
+#pragma once
+// Frictionless Hertz contact, MODEL.md §4 (thesis 4.2.1, eq. 4.6), for every overlapping pair of
+// the collider's candidate list, bonded or not:
+//   F = 4/3 E* sqrt(R*) d^(3/2),  d = r_i + r_j - |x_j - x_i| > 0, repulsive along the centre line,
+//   1/E* = (1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j,  1/R* = 1/r_i + 1/r_j.
+#include "core/Config.hpp"
+#include "core/Engine.hpp"
+#include <vector>
+
+namespace spall {
+
+class HertzLaw : public ForceEngine {
+public:
+  explicit HertzLaw(Params& p);
+  void setup(Scene& s) override;
+  void addForces(const Scene& s, const State& st, Vec3* f) override;
+  void addStiffness(const Scene& s, std::vector<double>& rowSum) const override;
+  void reportEnergy(const Scene& s, EnergyLedger& l) const override;
+  // Contact force on one body at the committed state (e.g. the indenter's reaction).
+  Vec3 contactForceOn(const Scene& s, Index body) const;
+  // Number of pairs overlapping at the committed state that involve body.
+  std::size_t contactsOf(const Scene& s, Index body) const;
+
+private:
+  Vec3 pairForce(const Scene& s, const Vec3* x, std::size_t pair) const; // on the pair's i
+  double eStar(const Scene& s, std::size_t pair) const;
+  double stiffnessOverlap_; // overlap / R* assumed for the time-step estimate
+  std::size_t nMat_ = 0;
+  std::vector<double> eStarTable_;
+  std::vector<Vec3> pairForce_;
+};
+
+} // namespace spall

@@ -1,0 +1,49 @@
+#include "engines/Integrator.hpp"
+#include "core/Error.hpp"
+#include "core/Json.hpp"
+#include "core/Scene.hpp"
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace spall {
+
+Integrator::Integrator(Params& p)
+    : dtGiven_(p.realOrAuto("dt", Range::positive(), "time step [s], or auto (safety * dt_crit)")),
+      safety_(p.real("dt_safety", 0.5, Range{0, 1, true, false}, "fraction of dt_crit used by dt = auto [-]")),
+      force_(p.boolean("force_dt", false, "accept a dt above the critical estimate")) {}
+
+double criticalTimeStep(const Scene& s) {
+  std::vector<double> rowSum(s.bodies.size(), 0.0);
+  for (const auto* e : s.forceEngines()) e->addStiffness(s, rowSum);
+  double w2 = 0;
+  for (std::size_t n = 0; n < rowSum.size(); ++n)
+    if (s.bodies.blocked[n] != kBlockAll) w2 = std::max(w2, rowSum[n]);
+  return w2 > 0 ? 2 / std::sqrt(w2) : std::numeric_limits<double>::infinity();
+}
+
+void Integrator::setup(Scene& s) {
+  dtCrit_ = criticalTimeStep(s);
+  if (!dtGiven_) {
+    if (!std::isfinite(dtCrit_))
+      throw ConfigError(label() + ".dt = auto: no stiff interaction to estimate a time step from; "
+                                  "give dt in seconds");
+    s.dt = safety_ * dtCrit_;
+    return;
+  }
+  if (*dtGiven_ > dtCrit_ && !force_) {
+    std::ostringstream o;
+    o << label() << ".dt = " << *dtGiven_ << " s is above the critical time step estimate "
+      << dtCrit_ << " s; use dt <= " << dtCrit_ << ", dt = auto, or force_dt = true";
+    throw ConfigError(o.str());
+  }
+  s.dt = *dtGiven_;
+}
+
+void Integrator::reportSummary(const Scene& s, std::map<std::string, std::string>& out) const {
+  out["dt_s"] = json::number(s.dt);
+  out["dt_critical_s"] = json::number(dtCrit_);
+  out["integrator"] = json::quote(label());
+}
+
+} // namespace spall

@@ -1,0 +1,33 @@
+#include "engines/LocalDamper.hpp"
+#include "core/Scene.hpp"
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+namespace spall {
+
+LocalDamper::LocalDamper(Params& p)
+    : alpha_(p.real("alpha", 0.7, Range::halfOpen(0, 1), "damping coefficient alpha [-]")) {
+  for (const auto& g : p.words("groups", "particle indenter", "body groups that are damped"))
+    damps_[static_cast<int>(groupFromName(g))] = true;
+}
+
+void LocalDamper::addForces(const Scene& s, const State& st, Vec3* f) {
+  const auto& group = s.bodies.group;
+  auto sign = [](double v) { return (v > 0) - (v < 0); };
+  // Deterministic reduce: fixed splitting, so the power sum does not depend on the thread count.
+  lastPower_ = tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, s.bodies.size(), 2048), 0.0,
+      [&](const auto& r, double power) {
+        for (std::size_t n = r.begin(); n != r.end(); ++n) {
+          if (!damps_[static_cast<int>(group[n])]) continue;
+          Vec3 fd;
+          for (int k = 0; k < 3; ++k) fd[k] = -alpha_ * sign(st.v[n][k]) * std::abs(f[n][k]);
+          f[n] += fd;
+          power += fd.dot(st.v[n]);
+        }
+        return power;
+      },
+      std::plus<>());
+}
+
+} // namespace spall

@@ -1,0 +1,25 @@
+#pragma once
+// Writes every committed bond rupture to ruptures.csv (step, time, bond, the two body ids,
+// midpoint, cause) as the run goes on.
+#include "core/Config.hpp"
+#include "core/CsvSeries.hpp"
+#include "core/Engine.hpp"
+#include <fstream>
+
+namespace spall {
+
+class RuptureLog : public Engine {
+public:
+  explicit RuptureLog(Params&) {}
+  Stage stage() const override { return Stage::Output; }
+  void setup(Scene& s) override;
+  void step(Scene& s) override;
+  void finish(Scene& s) override;
+
+private:
+  std::string path_;
+  std::ofstream out_;
+  std::size_t written_ = 0;
+};
+
+} // namespace spall

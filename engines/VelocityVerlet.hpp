@@ -1,0 +1,19 @@
+#pragma once
+// Velocity Verlet (kick-drift-kick), second order, one force evaluation per step. The force at
+// the end of a step is reused at the start of the next. Damping sees the half-step velocity.
+#include "engines/Integrator.hpp"
+#include <vector>
+
+namespace spall {
+
+class VelocityVerlet : public Integrator {
+public:
+  explicit VelocityVerlet(Params& p) : Integrator(p) {}
+  void setup(Scene& s) override;
+  void step(Scene& s) override;
+
+private:
+  std::vector<Vec3> f_; // force at the current committed state
+};
+
+} // namespace spall

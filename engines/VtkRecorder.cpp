@@ -1,0 +1,312 @@
+#include "engines/VtkRecorder.hpp"
+#include "core/AtomicFile.hpp"
+#include "core/Error.hpp"
+#include "core/Registry.hpp"
+#include "core/Scene.hpp"
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <limits>
+#include <numeric>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
+#include <utility>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLPolyDataWriter.h>
+
+namespace spall {
+namespace fs = std::filesystem;
+
+namespace {
+
+// What one frame needs, copied on the simulation thread. Only plain copies happen there; sorting
+// by id and derived fields (displacement, damage, strain) are computed on the writer task.
+struct Snapshot {
+  std::int64_t step = 0;
+  double time = 0;
+  std::size_t frame = 0;
+  std::vector<Vec3> x, v, f, x0;
+  std::vector<double> r;
+  std::vector<std::int32_t> material;
+  std::vector<std::uint8_t> blocked;
+  std::vector<BodyGroup> group;
+  std::vector<BodyId> id;
+  std::vector<Index> bi, bj; // always copied: damage needs them even when bonds are not written
+  std::vector<std::uint8_t> intact;
+  std::vector<double> b0;
+  std::vector<std::int64_t> breakStep;
+};
+
+// A VTK array named `name` holding n tuples of `comps` components converted from `data`.
+template <class A, class T>
+vtkSmartPointer<A> makeArray(const char* name, int comps, std::size_t n, const T* data) {
+  auto a = vtkSmartPointer<A>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(comps);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  std::copy(data, data + n * comps, a->GetPointer(0));
+  return a;
+}
+
+template <class A, class T>
+vtkSmartPointer<A> makeArray(const char* name, int comps, const std::vector<T>& v) {
+  return makeArray<A>(name, comps, v.size() / comps, v.data());
+}
+
+// Appended raw binary with the chosen compressor; written under a temporary name and renamed,
+// so a frame that exists is complete.
+void writeVtp(vtkPolyData* pd, const std::string& path, const std::string& compression) {
+  const std::string tmp = path + ".tmp";
+  vtkNew<vtkXMLPolyDataWriter> w;
+  w->SetFileName(tmp.c_str());
+  w->SetInputData(pd);
+  w->SetDataModeToAppended();
+  w->SetEncodeAppendedData(0); // the default is base64 (+33 %)
+  if (compression == "zlib")
+    w->SetCompressorTypeToZLib();
+  else if (compression == "lz4")
+    w->SetCompressorTypeToLZ4();
+  else
+    w->SetCompressorTypeToNone();
+  w->SetHeaderTypeToUInt64(); // UInt32 headers fail on blocks > 4 GiB
+  std::error_code ec;
+  if (w->Write() != 1 || w->GetErrorCode() != 0) {
+    fs::remove(tmp, ec);
+    throw ConfigError("cannot write '" + path + "' (disk full or directory not writable?)");
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) throw ConfigError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+}
+
+void addFieldData(vtkPolyData* pd, const Snapshot& s) {
+  pd->GetFieldData()->AddArray(makeArray<vtkDoubleArray>("time", 1, 1, &s.time));
+  pd->GetFieldData()->AddArray(makeArray<vtkTypeInt64Array>("step", 1, 1, &s.step));
+}
+
+std::string pvdText(const std::vector<std::pair<double, std::string>>& entries) {
+  std::string t = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" "
+                  "byte_order=\"LittleEndian\">\n<Collection>\n";
+  char buf[64];
+  for (const auto& [time, file] : entries) {
+    std::snprintf(buf, sizeof buf, "%.17g", time);
+    t += "  <DataSet timestep=\"" + std::string(buf) + "\" group=\"\" part=\"0\" file=\"" + file +
+         "\"/>\n";
+  }
+  return t + "</Collection>\n</VTKFile>\n";
+}
+
+} // namespace
+
+struct VtkRecorder::Impl {
+  Snapshot snap;
+  // Writes run in their own one-thread arena: a task spawned into the simulation's arena could be
+  // picked up by the simulation thread itself while it waits inside a parallel_for (stalling the
+  // step for the whole write), and with --threads 1 would only run at the next wait. Enqueued
+  // arena tasks always get a thread of their own (TBB's mandatory concurrency).
+  tbb::task_arena arena{1, 0};
+  tbb::task_group tasks;
+  fs::path root;                                          // the run directory
+  std::vector<std::pair<double, std::string>> pvdP, pvdB; // touched only by the writer task
+  std::atomic<bool> failed{false};
+  std::exception_ptr error; // set by the task before `failed`
+
+  void write(BondMode mode, const std::string& dir, const std::string& compression);
+  // Waits for the write in flight and rethrows its error on the simulation thread.
+  void drain() {
+    tasks.wait();
+    if (failed.exchange(false)) std::rethrow_exception(std::exchange(error, nullptr));
+  }
+};
+
+void VtkRecorder::Impl::write(BondMode mode, const std::string& dir,
+                              const std::string& compression) {
+  const Snapshot& s = snap;
+  const std::size_t n = s.x.size();
+  // Output order is by body id (array order is arbitrary); rank maps array index -> point.
+  std::vector<Index> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return s.id[a] < s.id[b]; });
+  std::vector<vtkIdType> rank(n);
+  for (std::size_t k = 0; k < n; ++k) rank[order[k]] = static_cast<vtkIdType>(k);
+
+  std::vector<double> bondsOf(n, 0), brokenOf(n, 0);
+  for (std::size_t b = 0; b < s.bi.size(); ++b)
+    for (Index e : {s.bi[b], s.bj[b]}) bondsOf[e] += 1, brokenOf[e] += s.intact[b] ? 0 : 1;
+
+  std::vector<double> pts(3 * n), vel(3 * n), disp(3 * n), force(3 * n), radius(n), damage(n);
+  std::vector<std::int64_t> id(n), conn(n);
+  std::vector<std::int32_t> material(n);
+  std::vector<std::uint8_t> group(n), fixed(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Index a = order[k];
+    for (int c = 0; c < 3; ++c) {
+      pts[3 * k + c] = s.x[a][c];
+      vel[3 * k + c] = s.v[a][c];
+      disp[3 * k + c] = s.x[a][c] - s.x0[a][c];
+      force[3 * k + c] = s.f[a][c];
+    }
+    radius[k] = s.r[a];
+    damage[k] = bondsOf[a] > 0 ? brokenOf[a] / bondsOf[a] : 0.0;
+    id[k] = s.id[a];
+    material[k] = s.material[a];
+    group[k] = static_cast<std::uint8_t>(s.group[a]);
+    fixed[k] = s.blocked[a] == kBlockAll;
+    conn[k] = static_cast<std::int64_t>(k);
+  }
+
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(makeArray<vtkDoubleArray>("Points", 3, pts)); // double precision points
+
+  char name[64];
+  std::snprintf(name, sizeof name, "particles_%06zu.vtp", s.frame);
+  {
+    vtkNew<vtkPolyData> pd;
+    pd->SetPoints(points);
+    auto verts =
+        vtkSmartPointer<vtkCellArray>::New(); // one vertex per particle: ParaView shows them
+    verts->SetData(1, makeArray<vtkTypeInt64Array>("conn", 1, conn));
+    pd->SetVerts(verts);
+    auto* pdata = pd->GetPointData();
+    pdata->AddArray(makeArray<vtkTypeInt64Array>("id", 1, id));
+    pdata->AddArray(makeArray<vtkDoubleArray>("radius", 1, radius));
+    pdata->AddArray(makeArray<vtkDoubleArray>("velocity", 3, vel));
+    pdata->AddArray(makeArray<vtkDoubleArray>("displacement", 3, disp));
+    pdata->AddArray(makeArray<vtkDoubleArray>("force", 3, force));
+    pdata->AddArray(makeArray<vtkDoubleArray>("damage", 1, damage));
+    pdata->AddArray(makeArray<vtkIntArray>("material", 1, material));
+    pdata->AddArray(makeArray<vtkUnsignedCharArray>("group", 1, group));
+    pdata->AddArray(makeArray<vtkUnsignedCharArray>("fixed", 1, fixed));
+    addFieldData(pd, s);
+    writeVtp(pd, (root / dir / name).string(), compression);
+  }
+  // The .pvd is rewritten only after its frame exists, so it is always valid and complete.
+  pvdP.emplace_back(s.time, dir + "/" + name);
+  writeFileAtomically((root / "particles.pvd").string(), pvdText(pvdP));
+  if (mode == BondMode::None) return;
+
+  std::vector<std::int64_t> lines;
+  std::vector<double> strain;
+  std::vector<std::uint8_t> intact;
+  std::vector<std::int64_t> breakStep;
+  for (std::size_t b = 0; b < s.bi.size(); ++b) {
+    if (mode == BondMode::Broken && s.intact[b]) continue;
+    lines.push_back(rank[s.bi[b]]);
+    lines.push_back(rank[s.bj[b]]);
+    const double len = (s.x[s.bj[b]] - s.x[s.bi[b]]).norm();
+    strain.push_back(s.b0[b] > 0 ? (len - s.b0[b]) / s.b0[b] : 0.0);
+    intact.push_back(s.intact[b]);
+    breakStep.push_back(s.breakStep[b]);
+  }
+  std::snprintf(name, sizeof name, "bonds_%06zu.vtp", s.frame);
+  {
+    vtkNew<vtkPolyData> pd;
+    pd->SetPoints(points); // same points, same order as the particle file
+    auto cells = vtkSmartPointer<vtkCellArray>::New();
+    cells->SetData(2, makeArray<vtkTypeInt64Array>("conn", 1, lines));
+    pd->SetLines(cells);
+    auto* cdata = pd->GetCellData();
+    cdata->AddArray(makeArray<vtkDoubleArray>("strain", 1, strain));
+    cdata->AddArray(makeArray<vtkUnsignedCharArray>("intact", 1, intact));
+    cdata->AddArray(makeArray<vtkTypeInt64Array>("break_step", 1, breakStep));
+    addFieldData(pd, s);
+    writeVtp(pd, (root / dir / name).string(), compression);
+  }
+  pvdB.emplace_back(s.time, dir + "/" + name);
+  writeFileAtomically((root / "bonds.pvd").string(), pvdText(pvdB));
+}
+
+VtkRecorder::VtkRecorder(Params& p) : impl_(std::make_unique<Impl>()) {
+  interval_ = p.integer("interval", 1000, Range::closed(1, std::numeric_limits<double>::infinity()),
+                        "steps between VTK frames (frames are also written at setup and at the "
+                        "end of the run)");
+  dir_ = p.text("dir", "vtk",
+                "subdirectory of the run directory for the .vtp frames (particles.pvd and "
+                "bonds.pvd go in the run directory)");
+  // The .pvd refers to frames by relative path inside an XML attribute.
+  if (dir_.empty() || fs::path(dir_).is_absolute() ||
+      dir_.find_first_of("\"&<>") != std::string::npos)
+    p.fail("dir", "'" + dir_ + "' must be a relative directory name without \" & < >");
+  const auto b = p.choice("bonds", "all", {"all", "broken", "none"},
+                          "bonds written as line cells: all, only broken ones, or no bond files");
+  bonds_ = b == "all" ? BondMode::All : b == "broken" ? BondMode::Broken : BondMode::None;
+  compression_ = p.choice("compression", "zlib", {"zlib", "lz4", "none"},
+                          "compressor for the appended binary data (lz4: faster, larger)");
+}
+
+VtkRecorder::~VtkRecorder() {
+  // A task_group must not be destroyed with a task in flight. Errors surface in finish(); a
+  // recorder destroyed without finish() (a run that already failed) drops them.
+  try {
+    impl_->tasks.wait();
+  } catch (...) {
+  }
+}
+
+void VtkRecorder::setup(Scene& scene) {
+  impl_->root = scene.outputDir;
+  std::error_code ec;
+  fs::create_directories(impl_->root / dir_, ec);
+  if (ec)
+    throw ConfigError("cannot create '" + (impl_->root / dir_).string() + "': " + ec.message() +
+                      " (check run.output / vtk_recorder.dir)");
+  record(scene);
+}
+
+void VtkRecorder::step(Scene& scene) {
+  if (impl_->failed.load()) impl_->drain(); // surface a failed write now, not frames later
+  if (scene.stepIndex % interval_ == 0 && scene.stepIndex != lastStep_) record(scene);
+}
+
+void VtkRecorder::finish(Scene& scene) {
+  if (scene.stepIndex != lastStep_) record(scene);
+  impl_->drain();
+}
+
+void VtkRecorder::record(const Scene& scene) {
+  impl_->drain(); // one write in flight at most: the snapshot buffer is reused
+  Snapshot& s = impl_->snap;
+  const Bodies& b = scene.bodies;
+  const Bonds& bd = scene.bonds;
+  s.step = scene.stepIndex, s.time = scene.time, s.frame = frames_;
+  s.x = b.x, s.v = b.v, s.f = b.f, s.x0 = b.x0, s.r = b.r;
+  s.material = b.material, s.blocked = b.blocked, s.group = b.group, s.id = b.id;
+  s.bi = bd.i, s.bj = bd.j, s.intact = bd.intact;
+  if (bonds_ != BondMode::None) s.b0 = bd.b0, s.breakStep = bd.breakStep;
+  lastStep_ = scene.stepIndex;
+  ++frames_;
+  impl_->arena.enqueue(
+      impl_->tasks.defer([impl = impl_.get(), mode = bonds_, dir = dir_, comp = compression_] {
+        try {
+          impl->write(mode, dir, comp);
+        } catch (...) { // rethrown on the simulation thread by drain()
+          impl->error = std::current_exception();
+          impl->failed.store(true);
+        }
+      }));
+}
+
+void VtkRecorder::reportSummary(const Scene&, std::map<std::string, std::string>& out) const {
+  out["vtk_frames"] = std::to_string(frames_);
+}
+
+void registerVtkRecorder(Registry& r) {
+  r.add("vtk_recorder",
+        "writes particles and bonds as .vtp frames with particles.pvd/bonds.pvd for ParaView",
+        [](Params& p) { return std::make_unique<VtkRecorder>(p); });
+}
+
+} // namespace spall

@@ -1,0 +1,47 @@
+#pragma once
+// VtkRecorder: writes the particle and bond series as .vtp frames plus ParaView .pvd collections
+// (DESIGN.md "Interfaces people will touch"). The header has no VTK includes: VTK stays in
+// VtkRecorder.cpp and VtkReader.cpp.
+//
+// Each frame is copied from the scene on the simulation thread and written on a TBB task, so a
+// slow disk does not stall the steps; at most one write is in flight, which bounds memory to one
+// snapshot. Writing only reads the scene, so output never changes the physics.
+#include "core/Config.hpp"
+#include "core/Engine.hpp"
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace spall {
+
+class Registry;
+
+class VtkRecorder : public Engine {
+public:
+  explicit VtkRecorder(Params& p);
+  ~VtkRecorder() override; // waits for a write still in flight
+
+  Stage stage() const override { return Stage::Output; }
+  void setup(Scene& scene) override;  // creates the directory, writes frame 0
+  void step(Scene& scene) override;   // a frame every `interval` steps
+  void finish(Scene& scene) override; // last frame if not yet written; waits for the disk
+  void reportSummary(const Scene&, std::map<std::string, std::string>& out) const override;
+
+  enum class BondMode { All, Broken, None };
+
+private:
+  void record(const Scene& scene); // snapshot now, write asynchronously
+
+  std::int64_t interval_;
+  std::string dir_;
+  BondMode bonds_;
+  std::string compression_;
+  std::int64_t lastStep_ = -1; // step of the last frame taken
+  std::size_t frames_ = 0;     // frames taken
+  struct Impl;                 // snapshot, task group, .pvd entries (keeps TBB/VTK out of here)
+  std::unique_ptr<Impl> impl_;
+};
+
+void registerVtkRecorder(Registry& r);
+
+} // namespace spall

@@ -1,0 +1,90 @@
+#include "scenes/CommandLine.hpp"
+#include "core/Error.hpp"
+#include "core/Registry.hpp"
+#include <boost/program_options.hpp>
+#include <iostream>
+
+namespace spall {
+
+namespace po = boost::program_options;
+
+namespace {
+void listEngines(const RunOptions& opt) {
+  Registry& r = Registry::global();
+  for (const auto& p : opt.plugins) r.loadPlugin(p);
+  for (const auto& name : r.names()) {
+    std::cout << name << " - " << r.summary(name) << "\n";
+    Config c; // document the parameters by constructing the engine with defaults
+    Params p(c, name);
+    try {
+      r.create(name, p);
+    } catch (const ConfigError&) {
+      std::cout << "    (has required parameters)\n";
+    }
+    for (const auto& d : c.docs())
+      std::cout << "    " << d.key.substr(name.size() + 1) << " = " << d.def << "    ; " << d.doc << "\n";
+  }
+}
+} // namespace
+
+CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, const std::string& defaults,
+                             Defaults mode) {
+  po::options_description desc("options");
+  desc.add_options()("help,h", "print this help")("set,s", po::value<std::vector<std::string>>()->composing(),
+                                                    "override a parameter: section.key=value")(
+      "threads,t", po::value<int>()->default_value(0), "worker threads (0: all cores)")(
+      "plugin,p", po::value<std::vector<std::string>>()->composing(), "load an engine plugin library")(
+      "list-engines", "list engines and their parameters")("no-progress", "no progress line");
+  po::options_description hidden;
+  hidden.add_options()("scene", po::value<std::vector<std::string>>(), "scene file");
+  po::options_description all;
+  all.add(desc).add(hidden);
+  po::positional_options_description pos;
+  pos.add("scene", -1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw ConfigError(std::string(e.what()) + " (see --help)");
+  }
+  CommandLine cl;
+  cl.options.threads = vm["threads"].as<int>();
+  if (cl.options.threads < 0) throw ConfigError("--threads must be >= 0");
+  cl.options.progress = !vm.count("no-progress");
+  if (vm.count("plugin")) cl.options.plugins = vm["plugin"].as<std::vector<std::string>>();
+  if (vm.count("help")) {
+    std::cout << usage << "\n" << desc << "\n";
+    cl.stop = true;
+    return cl;
+  }
+  if (vm.count("list-engines")) {
+    listEngines(cl.options);
+    cl.stop = true;
+    return cl;
+  }
+  const bool haveFile = vm.count("scene") != 0;
+  if (mode == Defaults::Underlay || !haveFile) cl.config = Config::fromString(defaults, "built-in scene");
+  if (haveFile) {
+    const auto files = vm["scene"].as<std::vector<std::string>>();
+    if (files.size() > 1) throw ConfigError("give one scene file, got " + std::to_string(files.size()));
+    cl.config.merge(Config::fromFile(files[0]));
+  }
+  if (vm.count("set"))
+    for (const auto& a : vm["set"].as<std::vector<std::string>>()) cl.config.set(a);
+  return cl;
+}
+
+int guardedMain(const char* exe, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const ConfigError& e) {
+    std::cerr << exe << ": error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << exe << ": internal error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+} // namespace spall

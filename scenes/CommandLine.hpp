@@ -1,0 +1,32 @@
+#pragma once
+// Command line shared by the scene executables:
+//   <exe> [scene.ini] [--set section.key=value]... [--threads N] [--plugin lib.so]...
+//         [--list-engines] [--help]
+// The configuration is the executable's embedded default, then the scene file, then --set.
+#include "core/Config.hpp"
+#include "core/Runner.hpp"
+#include <functional>
+#include <string>
+
+namespace spall {
+
+struct CommandLine {
+  Config config;
+  RunOptions options;
+  bool stop = false; // --help or --list-engines handled; exit 0
+};
+
+// How the executable's embedded INI text combines with a scene file given on the command line.
+enum class Defaults {
+  Underlay,     // the file overrides the defaults key by key (scene executables)
+  WhenNoFile    // a complete scene used only when no file is given (spall-run)
+};
+
+// Parses argv; throws ConfigError for bad arguments.
+CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, const std::string& defaults,
+                             Defaults mode = Defaults::Underlay);
+
+// Runs body() and turns errors into one line on stderr and exit code 1 (2 for internal errors).
+int guardedMain(const char* exe, const std::function<int()>& body);
+
+} // namespace spall
