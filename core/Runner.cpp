@@ -22,6 +22,7 @@ Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg) : cfg_(cfg), p
   steps_ = run.integer("steps", 1000, Range::nonNegative(), "number of time steps (if duration not given)");
   if (cfg.has("run.duration"))
     duration_ = run.real("duration", 0, Range::positive(), "simulated time [s]; overrides steps");
+  run.text("preset", "", "preset of the scene executable (set by --preset)");
   progress_ = progress_ && run.boolean("progress", true, "progress line on a terminal");
   auto plugins = run.words("plugins", "", "plugin libraries to load (paths)");
   plugins.insert(plugins.end(), opt.plugins.begin(), opt.plugins.end());

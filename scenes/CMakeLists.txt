@@ -9,3 +9,6 @@ spall_embed_text(${CMAKE_CURRENT_BINARY_DIR}/embedded/DefaultImpact.hpp kDefault
 add_executable(spall-run spall_run.cpp)
 target_link_libraries(spall-run PRIVATE spall_cli)
 install(TARGETS spall-run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+include(nanoindentation.cmake OPTIONAL)
+include(impact.cmake OPTIONAL)

@@ -27,14 +27,16 @@ void listEngines(const RunOptions& opt) {
 }
 } // namespace
 
-CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, const std::string& defaults,
-                             Defaults mode) {
+namespace {
+CommandLine parse(int argc, char** argv, const std::string& usage, const std::string& defaults, Defaults mode,
+                  const std::map<std::string, std::string>* presets) {
   po::options_description desc("options");
   desc.add_options()("help,h", "print this help")("set,s", po::value<std::vector<std::string>>()->composing(),
                                                     "override a parameter: section.key=value")(
       "threads,t", po::value<int>()->default_value(0), "worker threads (0: all cores)")(
       "plugin,p", po::value<std::vector<std::string>>()->composing(), "load an engine plugin library")(
       "list-engines", "list engines and their parameters")("no-progress", "no progress line");
+  if (presets) desc.add_options()("preset", po::value<std::string>()->default_value("default"), "named preset");
   po::options_description hidden;
   hidden.add_options()("scene", po::value<std::vector<std::string>>(), "scene file");
   po::options_description all;
@@ -65,6 +67,17 @@ CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, co
   }
   const bool haveFile = vm.count("scene") != 0;
   if (mode == Defaults::Underlay || !haveFile) cl.config = Config::fromString(defaults, "built-in scene");
+  if (presets) {
+    const auto name = vm["preset"].as<std::string>();
+    const auto it = presets->find(name);
+    if (it == presets->end()) {
+      std::string known;
+      for (const auto& [k, v] : *presets) known += (known.empty() ? "" : ", ") + k;
+      throw ConfigError("unknown preset '" + name + "' (known: " + known + ")");
+    }
+    cl.config.merge(Config::fromString(it->second, "preset " + name));
+    cl.config.setValue("run.preset", name, "--preset");
+  }
   if (haveFile) {
     const auto files = vm["scene"].as<std::vector<std::string>>();
     if (files.size() > 1) throw ConfigError("give one scene file, got " + std::to_string(files.size()));
@@ -73,6 +86,17 @@ CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, co
   if (vm.count("set"))
     for (const auto& a : vm["set"].as<std::vector<std::string>>()) cl.config.set(a);
   return cl;
+}
+} // namespace
+
+CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, const std::string& defaults,
+                             Defaults mode) {
+  return parse(argc, argv, usage, defaults, mode, nullptr);
+}
+
+CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, const std::string& base,
+                             const std::map<std::string, std::string>& presets) {
+  return parse(argc, argv, usage, base, Defaults::Underlay, &presets);
 }
 
 int guardedMain(const char* exe, const std::function<int()>& body) {

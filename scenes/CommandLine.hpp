@@ -1,11 +1,12 @@
 #pragma once
 // Command line shared by the scene executables:
 //   <exe> [scene.ini] [--set section.key=value]... [--threads N] [--plugin lib.so]...
-//         [--list-engines] [--help]
+//         [--preset NAME] [--list-engines] [--help]
 // The configuration is the executable's embedded default, then the scene file, then --set.
 #include "core/Config.hpp"
 #include "core/Runner.hpp"
 #include <functional>
+#include <map>
 #include <string>
 
 namespace spall {
@@ -25,6 +26,11 @@ enum class Defaults {
 // Parses argv; throws ConfigError for bad arguments.
 CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, const std::string& defaults,
                              Defaults mode = Defaults::Underlay);
+
+// For scene executables with named presets (INI texts layered over `base`): adds
+// --preset NAME (default "default"; the choice is recorded as run.preset).
+CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, const std::string& base,
+                             const std::map<std::string, std::string>& presets);
 
 // Runs body() and turns errors into one line on stderr and exit code 1 (2 for internal errors).
 int guardedMain(const char* exe, const std::function<int()>& body);
