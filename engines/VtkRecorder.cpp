@@ -5,7 +5,6 @@
 #include "core/Scene.hpp"
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -51,20 +50,14 @@ struct Snapshot {
   std::vector<std::int64_t> breakStep;
 };
 
-// A VTK array named `name` holding n tuples of `comps` components converted from `data`.
-template <class A, class T>
-vtkSmartPointer<A> makeArray(const char* name, int comps, std::size_t n, const T* data) {
+// An uninitialised VTK array of n tuples; the writer fills it in place through GetPointer, so a
+// frame is held once in VTK form and not also in intermediate vectors.
+template <class A> vtkSmartPointer<A> newArray(const char* name, int comps, std::size_t n) {
   auto a = vtkSmartPointer<A>::New();
   a->SetName(name);
   a->SetNumberOfComponents(comps);
   a->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  std::copy(data, data + n * comps, a->GetPointer(0));
   return a;
-}
-
-template <class A, class T>
-vtkSmartPointer<A> makeArray(const char* name, int comps, const std::vector<T>& v) {
-  return makeArray<A>(name, comps, v.size() / comps, v.data());
 }
 
 // Appended raw binary with the chosen compressor; written under a temporary name and renamed,
@@ -93,8 +86,12 @@ void writeVtp(vtkPolyData* pd, const std::string& path, const std::string& compr
 }
 
 void addFieldData(vtkPolyData* pd, const Snapshot& s) {
-  pd->GetFieldData()->AddArray(makeArray<vtkDoubleArray>("time", 1, 1, &s.time));
-  pd->GetFieldData()->AddArray(makeArray<vtkTypeInt64Array>("step", 1, 1, &s.step));
+  auto time = newArray<vtkDoubleArray>("time", 1, 1);
+  auto step = newArray<vtkTypeInt64Array>("step", 1, 1);
+  time->SetValue(0, s.time);
+  step->SetValue(0, s.step);
+  pd->GetFieldData()->AddArray(time);
+  pd->GetFieldData()->AddArray(step);
 }
 
 std::string pvdText(const std::vector<std::pair<double, std::string>>& entries) {
@@ -143,53 +140,51 @@ void VtkRecorder::Impl::write(BondMode mode, const std::string& dir,
   std::vector<vtkIdType> rank(n);
   for (std::size_t k = 0; k < n; ++k) rank[order[k]] = static_cast<vtkIdType>(k);
 
-  std::vector<double> bondsOf(n, 0), brokenOf(n, 0);
+  std::vector<std::uint32_t> bondsOf(n, 0), brokenOf(n, 0);
   for (std::size_t b = 0; b < s.bi.size(); ++b)
-    for (Index e : {s.bi[b], s.bj[b]}) bondsOf[e] += 1, brokenOf[e] += s.intact[b] ? 0 : 1;
+    for (Index e : {s.bi[b], s.bj[b]}) ++bondsOf[e], brokenOf[e] += !s.intact[b];
 
-  std::vector<double> pts(3 * n), vel(3 * n), disp(3 * n), force(3 * n), radius(n), damage(n);
-  std::vector<std::int64_t> id(n), conn(n);
-  std::vector<std::int32_t> material(n);
-  std::vector<std::uint8_t> group(n), fixed(n);
+  auto pts = newArray<vtkDoubleArray>("Points", 3, n); // double precision points
+  auto vel = newArray<vtkDoubleArray>("velocity", 3, n);
+  auto disp = newArray<vtkDoubleArray>("displacement", 3, n);
+  auto force = newArray<vtkDoubleArray>("force", 3, n);
+  auto radius = newArray<vtkDoubleArray>("radius", 1, n);
+  auto damage = newArray<vtkDoubleArray>("damage", 1, n);
+  auto id = newArray<vtkTypeInt64Array>("id", 1, n);
+  auto conn = newArray<vtkTypeInt64Array>("connectivity", 1, n);
+  auto material = newArray<vtkIntArray>("material", 1, n);
+  auto group = newArray<vtkUnsignedCharArray>("group", 1, n);
+  auto fixed = newArray<vtkUnsignedCharArray>("fixed", 1, n);
   for (std::size_t k = 0; k < n; ++k) {
     const Index a = order[k];
     for (int c = 0; c < 3; ++c) {
-      pts[3 * k + c] = s.x[a][c];
-      vel[3 * k + c] = s.v[a][c];
-      disp[3 * k + c] = s.x[a][c] - s.x0[a][c];
-      force[3 * k + c] = s.f[a][c];
+      pts->GetPointer(0)[3 * k + c] = s.x[a][c];
+      vel->GetPointer(0)[3 * k + c] = s.v[a][c];
+      disp->GetPointer(0)[3 * k + c] = s.x[a][c] - s.x0[a][c];
+      force->GetPointer(0)[3 * k + c] = s.f[a][c];
     }
-    radius[k] = s.r[a];
-    damage[k] = bondsOf[a] > 0 ? brokenOf[a] / bondsOf[a] : 0.0;
-    id[k] = s.id[a];
-    material[k] = s.material[a];
-    group[k] = static_cast<std::uint8_t>(s.group[a]);
-    fixed[k] = s.blocked[a] == kBlockAll;
-    conn[k] = static_cast<std::int64_t>(k);
+    radius->GetPointer(0)[k] = s.r[a];
+    damage->GetPointer(0)[k] = bondsOf[a] ? double(brokenOf[a]) / bondsOf[a] : 0.0;
+    id->GetPointer(0)[k] = s.id[a];
+    conn->GetPointer(0)[k] = static_cast<vtkTypeInt64>(k);
+    material->GetPointer(0)[k] = s.material[a];
+    group->GetPointer(0)[k] = static_cast<std::uint8_t>(s.group[a]);
+    fixed->GetPointer(0)[k] = s.blocked[a] == kBlockAll;
   }
-
   auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetData(makeArray<vtkDoubleArray>("Points", 3, pts)); // double precision points
+  points->SetData(pts);
 
   char name[64];
   std::snprintf(name, sizeof name, "particles_%06zu.vtp", s.frame);
   {
     vtkNew<vtkPolyData> pd;
     pd->SetPoints(points);
-    auto verts =
-        vtkSmartPointer<vtkCellArray>::New(); // one vertex per particle: ParaView shows them
-    verts->SetData(1, makeArray<vtkTypeInt64Array>("conn", 1, conn));
+    auto verts = vtkSmartPointer<vtkCellArray>::New(); // a vertex per particle: ParaView shows them
+    verts->SetData(1, conn);
     pd->SetVerts(verts);
-    auto* pdata = pd->GetPointData();
-    pdata->AddArray(makeArray<vtkTypeInt64Array>("id", 1, id));
-    pdata->AddArray(makeArray<vtkDoubleArray>("radius", 1, radius));
-    pdata->AddArray(makeArray<vtkDoubleArray>("velocity", 3, vel));
-    pdata->AddArray(makeArray<vtkDoubleArray>("displacement", 3, disp));
-    pdata->AddArray(makeArray<vtkDoubleArray>("force", 3, force));
-    pdata->AddArray(makeArray<vtkDoubleArray>("damage", 1, damage));
-    pdata->AddArray(makeArray<vtkIntArray>("material", 1, material));
-    pdata->AddArray(makeArray<vtkUnsignedCharArray>("group", 1, group));
-    pdata->AddArray(makeArray<vtkUnsignedCharArray>("fixed", 1, fixed));
+    for (vtkDataArray* arr : std::initializer_list<vtkDataArray*>{id, radius, vel, disp, force,
+                                                                  damage, material, group, fixed})
+      pd->GetPointData()->AddArray(arr);
     addFieldData(pd, s);
     writeVtp(pd, (root / dir / name).string(), compression);
   }
@@ -198,30 +193,35 @@ void VtkRecorder::Impl::write(BondMode mode, const std::string& dir,
   writeFileAtomically((root / "particles.pvd").string(), pvdText(pvdP));
   if (mode == BondMode::None) return;
 
-  std::vector<std::int64_t> lines;
-  std::vector<double> strain;
-  std::vector<std::uint8_t> intact;
-  std::vector<std::int64_t> breakStep;
+  const std::size_t nb =
+      mode == BondMode::All
+          ? s.bi.size()
+          : static_cast<std::size_t>(std::count(s.intact.begin(), s.intact.end(), 0));
+  auto lines = newArray<vtkTypeInt64Array>("connectivity", 1, 2 * nb);
+  auto strain = newArray<vtkDoubleArray>("strain", 1, nb);
+  auto intact = newArray<vtkUnsignedCharArray>("intact", 1, nb);
+  auto breakStep = newArray<vtkTypeInt64Array>("break_step", 1, nb);
+  std::size_t l = 0;
   for (std::size_t b = 0; b < s.bi.size(); ++b) {
     if (mode == BondMode::Broken && s.intact[b]) continue;
-    lines.push_back(rank[s.bi[b]]);
-    lines.push_back(rank[s.bj[b]]);
+    lines->GetPointer(0)[2 * l] = rank[s.bi[b]];
+    lines->GetPointer(0)[2 * l + 1] = rank[s.bj[b]];
     const double len = (s.x[s.bj[b]] - s.x[s.bi[b]]).norm();
-    strain.push_back(s.b0[b] > 0 ? (len - s.b0[b]) / s.b0[b] : 0.0);
-    intact.push_back(s.intact[b]);
-    breakStep.push_back(s.breakStep[b]);
+    strain->GetPointer(0)[l] = s.b0[b] > 0 ? (len - s.b0[b]) / s.b0[b] : 0.0;
+    intact->GetPointer(0)[l] = s.intact[b];
+    breakStep->GetPointer(0)[l] = s.breakStep[b];
+    ++l;
   }
   std::snprintf(name, sizeof name, "bonds_%06zu.vtp", s.frame);
   {
     vtkNew<vtkPolyData> pd;
     pd->SetPoints(points); // same points, same order as the particle file
     auto cells = vtkSmartPointer<vtkCellArray>::New();
-    cells->SetData(2, makeArray<vtkTypeInt64Array>("conn", 1, lines));
+    cells->SetData(2, lines);
     pd->SetLines(cells);
-    auto* cdata = pd->GetCellData();
-    cdata->AddArray(makeArray<vtkDoubleArray>("strain", 1, strain));
-    cdata->AddArray(makeArray<vtkUnsignedCharArray>("intact", 1, intact));
-    cdata->AddArray(makeArray<vtkTypeInt64Array>("break_step", 1, breakStep));
+    pd->GetCellData()->AddArray(strain);
+    pd->GetCellData()->AddArray(intact);
+    pd->GetCellData()->AddArray(breakStep);
     addFieldData(pd, s);
     writeVtp(pd, (root / dir / name).string(), compression);
   }
@@ -262,7 +262,7 @@ void VtkRecorder::setup(Scene& scene) {
   fs::create_directories(impl_->root / dir_, ec);
   if (ec)
     throw ConfigError("cannot create '" + (impl_->root / dir_).string() + "': " + ec.message() +
-                      " (check run.output / vtk_recorder.dir)");
+                      " (check the run directory and vtk_recorder.dir)");
   record(scene);
 }
 

@@ -15,9 +15,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A fresh directory per test under one per-process root, removed when the test binary exits.
 fs::path freshDir(const std::string& name) {
-  const auto d =
-      fs::temp_directory_path() / ("spall_test_vtk_" + std::to_string(::getpid())) / name;
+  static const struct Root {
+    fs::path path = fs::temp_directory_path() / ("spall_test_vtk_" + std::to_string(::getpid()));
+    ~Root() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  } root;
+  const auto d = root.path / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
