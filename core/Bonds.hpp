@@ -7,9 +7,9 @@
 namespace spall {
 
 struct Bonds {
-  std::vector<Index> i, j;         // body indices, i < j
-  std::vector<double> b0;          // equilibrium length = initial centre distance [m]
-  std::vector<std::uint8_t> intact; // 1 intact, 0 broken
+  std::vector<Index> i, j;             // body indices, i < j
+  std::vector<double> b0;              // equilibrium length = initial centre distance [m]
+  std::vector<std::uint8_t> intact;    // 1 intact, 0 broken
   std::vector<std::int64_t> breakStep; // -1 while intact
 
   std::size_t size() const { return i.size(); }

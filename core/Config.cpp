@@ -69,7 +69,8 @@ Config Config::fromString(const std::string& text, const std::string& origin) {
       continue;
     }
     const auto eq = line.find('=');
-    if (eq == std::string::npos) throw ConfigError(where + ": expected 'key = value', got '" + line + "'");
+    if (eq == std::string::npos)
+      throw ConfigError(where + ": expected 'key = value', got '" + line + "'");
     if (section.empty()) throw ConfigError(where + ": key outside any [section]");
     const std::string key = trim(line.substr(0, eq));
     if (key.empty()) throw ConfigError(where + ": empty key");
@@ -191,7 +192,8 @@ std::vector<std::string> Config::words(const std::string& key, const std::string
 }
 
 Vec3 Config::vec3(const std::string& key, const Vec3& def, const std::string& doc) {
-  const auto w = words(key, numberText(def.x()) + " " + numberText(def.y()) + " " + numberText(def.z()), doc);
+  const auto w =
+      words(key, numberText(def.x()) + " " + numberText(def.y()) + " " + numberText(def.z()), doc);
   Vec3 out;
   if (w.size() != 3) fail(key, "expected three numbers 'x y z'");
   for (int k = 0; k < 3; ++k)

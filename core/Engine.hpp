@@ -25,8 +25,8 @@ const char* stageName(Stage s);
 
 // Energy terms by name; total = kinetic + potential - external + dissipated stays constant.
 struct EnergyLedger {
-  std::map<std::string, double> potential;   // stored: bond, contact
-  std::map<std::string, double> dissipated;  // lost: damping, fracture
+  std::map<std::string, double> potential;    // stored: bond, contact
+  std::map<std::string, double> dissipated;   // lost: damping, fracture
   std::map<std::string, double> externalWork; // done on the system by loads
 };
 

@@ -7,10 +7,10 @@ namespace spall {
 
 struct Material {
   std::string name = "ysz";
-  double E = 200e9;       // Young's modulus [Pa]
-  double nu = 0.25;       // Poisson ratio [-]
-  double rho = 6060;      // density [kg/m^3]
-  double gamma = 1.4;     // surface energy [J/m^2]
+  double E = 200e9;        // Young's modulus [Pa]
+  double nu = 0.25;        // Poisson ratio [-]
+  double rho = 6060;       // density [kg/m^3]
+  double gamma = 1.4;      // surface energy [J/m^2]
   double lambda = 0.52e-9; // atomic bond length [m]
 };
 

@@ -12,9 +12,12 @@ LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId
   const Material& mat = scene.material(spec.material);
   LatticeReport rep;
   // MODEL §1: a = cbrt(V / N) from a target count, else a = 2R.
-  if (spec.count > 0) rep.spacing = std::cbrt(spec.size.prod() / static_cast<double>(spec.count));
-  else if (spec.radius > 0) rep.spacing = 2 * spec.radius;
-  else throw ConfigError("lattice needs a positive particle count or radius");
+  if (spec.count > 0)
+    rep.spacing = std::cbrt(spec.size.prod() / static_cast<double>(spec.count));
+  else if (spec.radius > 0)
+    rep.spacing = 2 * spec.radius;
+  else
+    throw ConfigError("lattice needs a positive particle count or radius");
   for (int d = 0; d < 3; ++d) {
     rep.cells[d] = std::max(1, static_cast<int>(std::lround(spec.size[d] / rep.spacing)));
   }
@@ -25,7 +28,8 @@ LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId
   const double a = rep.spacing;
 
   // MODEL §2: delete the first round(p N) sites of a seeded permutation (nested in p).
-  rep.deleted = static_cast<std::size_t>(std::llround(spec.porosity * static_cast<double>(rep.sites)));
+  rep.deleted =
+      static_cast<std::size_t>(std::llround(spec.porosity * static_cast<double>(rep.sites)));
   std::vector<std::uint8_t> present(rep.sites, 1);
   if (rep.deleted > 0) {
     Rng rng(spec.seed);
@@ -36,7 +40,8 @@ LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId
   rep.porosity = static_cast<double>(rep.deleted) / static_cast<double>(rep.sites);
 
   auto site = [&](int ix, int iy, int iz) {
-    return static_cast<std::size_t>(ix) + static_cast<std::size_t>(nx) * (iy + static_cast<std::size_t>(ny) * iz);
+    return static_cast<std::size_t>(ix) +
+           static_cast<std::size_t>(nx) * (iy + static_cast<std::size_t>(ny) * iz);
   };
   std::vector<Index> bodyOf(rep.sites, -1);
   Bodies& b = scene.bodies;
@@ -73,7 +78,8 @@ LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId
               if (!forward || jx < 0 || jy < 0 || jx >= nx || jy >= ny || jz >= nz) continue;
               const Index other = bodyOf[site(jx, jy, jz)];
               if (other < 0) continue;
-              const int cls = std::abs(dx) + std::abs(dy) + std::abs(dz); // 1 face, 2 edge, 3 corner
+              const int cls =
+                  std::abs(dx) + std::abs(dy) + std::abs(dz); // 1 face, 2 edge, 3 corner
               // b0 from the stored positions, so every bond starts exactly relaxed.
               scene.bonds.add(me, other, (b.x[other] - b.x[me]).norm());
               ++rep.bondsByClass[cls - 1];

@@ -21,12 +21,12 @@ struct LatticeSpec {
 };
 
 struct LatticeReport {
-  std::array<int, 3> cells{};  // nx ny nz
+  std::array<int, 3> cells{}; // nx ny nz
   double spacing = 0, radius = 0;
   std::size_t sites = 0, particles = 0, deleted = 0;
-  double porosity = 0;                  // achieved: deleted / sites
+  double porosity = 0;                       // achieved: deleted / sites
   std::array<std::size_t, 3> bondsByClass{}; // face, edge, corner neighbours
-  std::size_t firstBody = 0;            // index of the first particle in the scene
+  std::size_t firstBody = 0;                 // index of the first particle in the scene
   std::size_t bonds() const { return bondsByClass[0] + bondsByClass[1] + bondsByClass[2]; }
 };
 

@@ -25,14 +25,17 @@ std::size_t bondNeighbours(Scene& scene, std::size_t first, double d) {
   const auto& x = scene.bodies.x;
   auto cellOf = [&](const Vec3& p) {
     return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / d)),
-                           static_cast<int>(std::floor(p.y() / d)), static_cast<int>(std::floor(p.z() / d)));
+                           static_cast<int>(std::floor(p.y() / d)),
+                           static_cast<int>(std::floor(p.z() / d)));
   };
   auto key = [](const Eigen::Vector3i& c) {
-    return (static_cast<std::int64_t>(c.x()) * 73856093) ^ (static_cast<std::int64_t>(c.y()) * 19349663) ^
+    return (static_cast<std::int64_t>(c.x()) * 73856093) ^
+           (static_cast<std::int64_t>(c.y()) * 19349663) ^
            (static_cast<std::int64_t>(c.z()) * 83492791);
   };
   std::unordered_map<std::int64_t, std::vector<Index>> grid;
-  for (std::size_t k = first; k < x.size(); ++k) grid[key(cellOf(x[k]))].push_back(static_cast<Index>(k));
+  for (std::size_t k = first; k < x.size(); ++k)
+    grid[key(cellOf(x[k]))].push_back(static_cast<Index>(k));
   std::size_t n = 0;
   for (std::size_t k = first; k < x.size(); ++k) {
     const Eigen::Vector3i c = cellOf(x[k]);
@@ -78,7 +81,8 @@ ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
       if (c >= cells.size() || cells[c].empty() ||
           (v[k] = std::strtod(cells[c].c_str(), &end), end != cells[c].c_str() + cells[c].size()) ||
           !std::isfinite(v[k]))
-        throw ConfigError(spec.path + ":" + std::to_string(ln) + ": bad value in column '" + names[k] + "'");
+        throw ConfigError(spec.path + ":" + std::to_string(ln) + ": bad value in column '" +
+                          names[k] + "'");
     }
     if (v[6] <= 0)
       throw ConfigError(spec.path + ":" + std::to_string(ln) + ": radius must be positive");
@@ -87,11 +91,13 @@ ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
     b.v = Vec3(v[3], v[4], v[5]);
     b.radius = v[6];
     b.material = static_cast<std::int32_t>(v[7]);
-    if (b.material != v[7] || b.material < 0 || static_cast<std::size_t>(b.material) >= scene.materials.size())
-      throw ConfigError(spec.path + ":" + std::to_string(ln) + ": material " + cells[col["material"]] +
-                        " is not defined");
+    if (b.material != v[7] || b.material < 0 ||
+        static_cast<std::size_t>(b.material) >= scene.materials.size())
+      throw ConfigError(spec.path + ":" + std::to_string(ln) + ": material " +
+                        cells[col["material"]] + " is not defined");
     const double rho = scene.materials[b.material].rho;
-    b.mass = spec.cubeMass ? rho * std::pow(2 * b.radius, 3) : rho * 4.0 / 3.0 * std::numbers::pi * std::pow(b.radius, 3);
+    b.mass = spec.cubeMass ? rho * std::pow(2 * b.radius, 3)
+                           : rho * 4.0 / 3.0 * std::numbers::pi * std::pow(b.radius, 3);
     if (v[8] != 0) b.blocked = kBlockAll, b.v.setZero(), ++rep.fixed;
     scene.bodies.add(b);
     ++rep.particles;

@@ -8,8 +8,8 @@ namespace spall {
 
 struct ParticleCsvSpec {
   std::string path;
-  double bondDistance = 0;  // bond every pair closer than this centre distance [m]; 0: no bonds
-  bool cubeMass = false;    // mass rho (2r)^3 like lattice cells, instead of a solid sphere
+  double bondDistance = 0; // bond every pair closer than this centre distance [m]; 0: no bonds
+  bool cubeMass = false;   // mass rho (2r)^3 like lattice cells, instead of a solid sphere
 };
 
 struct ParticleCsvReport {

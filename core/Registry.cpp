@@ -18,7 +18,9 @@ void Registry::add(const std::string& name, const std::string& summary, EngineFa
   items_[name] = Item{summary, std::move(f)};
 }
 
-bool Registry::has(const std::string& name) const { return items_.count(name) != 0; }
+bool Registry::has(const std::string& name) const {
+  return items_.count(name) != 0;
+}
 
 std::unique_ptr<Engine> Registry::create(const std::string& name, Params& p) const {
   const auto it = items_.find(name);

@@ -10,7 +10,9 @@ std::uint64_t splitmix64(std::uint64_t& z) {
   r = (r ^ (r >> 27)) * 0x94d049bb133111ebull;
   return r ^ (r >> 31);
 }
-std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+std::uint64_t rotl(std::uint64_t x, int k) {
+  return (x << k) | (x >> (64 - k));
+}
 } // namespace
 
 Rng::Rng(std::uint64_t seed) {
@@ -43,7 +45,9 @@ std::uint64_t Rng::below(std::uint64_t n) {
   return static_cast<std::uint64_t>(prod >> 64);
 }
 
-double Rng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+double Rng::uniform() {
+  return static_cast<double>(next() >> 11) * 0x1.0p-53;
+}
 
 std::vector<std::uint32_t> Rng::permutation(std::uint32_t n) {
   std::vector<std::uint32_t> p(n);

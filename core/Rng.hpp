@@ -12,7 +12,7 @@ public:
   explicit Rng(std::uint64_t seed);
   std::uint64_t next();
   std::uint64_t below(std::uint64_t n); // uniform in [0, n), n > 0
-  double uniform();                      // uniform in [0, 1) with 53 random bits
+  double uniform();                     // uniform in [0, 1) with 53 random bits
   // Fisher-Yates shuffle of 0..n-1, drawing below(k+1) for k = n-1 down to 1.
   std::vector<std::uint32_t> permutation(std::uint32_t n);
   const std::uint64_t* state() const { return s_; }

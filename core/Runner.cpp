@@ -2,24 +2,28 @@
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
 #include "core/Json.hpp"
-#include <spall/Version.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <spall/Version.hpp>
 #include <unistd.h>
 
 namespace spall {
 
-Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg) : cfg_(cfg), progress_(opt.progress) {
+Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg)
+    : cfg_(cfg), progress_(opt.progress) {
   Params run(cfg, "run");
-  const int threads = static_cast<int>(run.integer("threads", opt.threads, Range::nonNegative(),
-                                                   "worker threads (0: all cores; --threads overrides)"));
+  const int threads =
+      static_cast<int>(run.integer("threads", opt.threads, Range::nonNegative(),
+                                   "worker threads (0: all cores; --threads overrides)"));
   threads_ = std::make_unique<ThreadLimit>(opt.threads > 0 ? opt.threads : threads);
   seed_ = static_cast<std::uint64_t>(run.integer("seed", 1, Range::nonNegative(), "random seed"));
   scene_.rng = Rng(seed_);
-  scene_.outputDir = run.text("output", "out/run", "output directory (created; files in it are replaced)");
-  steps_ = run.integer("steps", 1000, Range::nonNegative(), "number of time steps (if duration not given)");
+  scene_.outputDir =
+      run.text("output", "out/run", "output directory (created; files in it are replaced)");
+  steps_ = run.integer("steps", 1000, Range::nonNegative(),
+                       "number of time steps (if duration not given)");
   if (cfg.has("run.duration"))
     duration_ = run.real("duration", 0, Range::positive(), "simulated time [s]; overrides steps");
   run.text("preset", "", "preset of the scene executable (set by --preset)");
@@ -36,10 +40,12 @@ Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg) : cfg_(cfg), p
 void Runner::execute() {
   std::error_code ec;
   std::filesystem::create_directories(scene_.outputDir, ec);
-  if (ec) throw ConfigError("cannot create output directory '" + scene_.outputDir + "': " + ec.message());
+  if (ec)
+    throw ConfigError("cannot create output directory '" + scene_.outputDir + "': " + ec.message());
   const auto t0 = std::chrono::steady_clock::now();
   scene_.setup();
-  const std::int64_t total = duration_ ? static_cast<std::int64_t>(std::ceil(*duration_ / scene_.dt - 1e-9)) : steps_;
+  const std::int64_t total =
+      duration_ ? static_cast<std::int64_t>(std::ceil(*duration_ / scene_.dt - 1e-9)) : steps_;
   const bool tty = progress_ && ::isatty(2);
   auto lastPrint = t0;
   while (scene_.stepIndex < total && !scene_.stopRequested()) {
@@ -48,10 +54,12 @@ void Runner::execute() {
     if (tty && now - lastPrint > std::chrono::milliseconds(500)) {
       lastPrint = now;
       const double el = std::chrono::duration<double>(now - t0).count();
-      const double eta = el / static_cast<double>(scene_.stepIndex) * static_cast<double>(total - scene_.stepIndex);
+      const double eta = el / static_cast<double>(scene_.stepIndex) *
+                         static_cast<double>(total - scene_.stepIndex);
       std::fprintf(stderr, "\rstep %lld/%lld  t %.4g s  broken %zu  %s ETA %.0f s   ",
-                   static_cast<long long>(scene_.stepIndex), static_cast<long long>(total), scene_.time,
-                   scene_.ruptures.size(), progressExtra ? progressExtra(scene_).c_str() : "", eta);
+                   static_cast<long long>(scene_.stepIndex), static_cast<long long>(total),
+                   scene_.time, scene_.ruptures.size(),
+                   progressExtra ? progressExtra(scene_).c_str() : "", eta);
     }
   }
   if (tty) std::fprintf(stderr, "\n");
@@ -67,10 +75,11 @@ void writeFinalCsv(const Scene& s, const std::string& path) {
   char buf[512];
   const Bodies& b = s.bodies;
   for (std::size_t k = 0; k < b.size(); ++k) {
-    std::snprintf(buf, sizeof buf, "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%.17g\n",
-                  static_cast<long long>(b.id[k]), b.x[k].x(), b.x[k].y(), b.x[k].z(), b.v[k].x(), b.v[k].y(),
-                  b.v[k].z(), b.r[k], b.material[k], b.blocked[k] == kBlockAll ? 1 : 0, b.f[k].x(), b.f[k].y(),
-                  b.f[k].z());
+    std::snprintf(buf, sizeof buf,
+                  "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%.17g\n",
+                  static_cast<long long>(b.id[k]), b.x[k].x(), b.x[k].y(), b.x[k].z(), b.v[k].x(),
+                  b.v[k].y(), b.v[k].z(), b.r[k], b.material[k], b.blocked[k] == kBlockAll ? 1 : 0,
+                  b.f[k].x(), b.f[k].y(), b.f[k].z());
     o << buf;
   }
   f.commit();

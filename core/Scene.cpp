@@ -8,12 +8,18 @@ namespace spall {
 
 const char* stageName(Stage s) {
   switch (s) {
-  case Stage::BeforeForce: return "before-force";
-  case Stage::Force: return "force";
-  case Stage::AfterForce: return "after-force";
-  case Stage::Integrate: return "integrate";
-  case Stage::AfterStep: return "after-step";
-  case Stage::Output: return "output";
+  case Stage::BeforeForce:
+    return "before-force";
+  case Stage::Force:
+    return "force";
+  case Stage::AfterForce:
+    return "after-force";
+  case Stage::Integrate:
+    return "integrate";
+  case Stage::AfterStep:
+    return "after-step";
+  case Stage::Output:
+    return "output";
   }
   return "?";
 }
@@ -33,9 +39,8 @@ void Scene::setup() {
   // The user writes the thesis's order; stages make it unambiguous (stable within a stage).
   std::stable_sort(stepOrder_.begin(), stepOrder_.end(),
                    [](Engine* a, Engine* b) { return a->stage() < b->stage(); });
-  std::stable_sort(forceEngines_.begin(), forceEngines_.end(), [](auto* a, auto* b) {
-    return a->forceStage() < b->forceStage();
-  });
+  std::stable_sort(forceEngines_.begin(), forceEngines_.end(),
+                   [](auto* a, auto* b) { return a->forceStage() < b->forceStage(); });
   const auto integrators = std::count_if(stepOrder_.begin(), stepOrder_.end(),
                                          [](Engine* e) { return e->stage() == Stage::Integrate; });
   if (integrators != 1)
@@ -80,7 +85,8 @@ void Scene::acceptEvaluation(double weightSeconds) {
 
 double Scene::kineticEnergy() const {
   double k = 0; // serial: a fixed summation order, so energies are thread-count independent
-  for (std::size_t n = 0; n < bodies.size(); ++n) k += 0.5 * bodies.m[n] * bodies.v[n].squaredNorm();
+  for (std::size_t n = 0; n < bodies.size(); ++n)
+    k += 0.5 * bodies.m[n] * bodies.v[n].squaredNorm();
   return k;
 }
 

@@ -17,7 +17,7 @@ namespace spall {
 
 struct BuildReport {
   std::optional<LatticeReport> lattice;
-  std::map<std::string, Index> spheres; // name -> body index
+  std::map<std::string, Index> spheres;       // name -> body index
   std::map<std::string, std::string> summary; // JSON values for summary.json
 };
 

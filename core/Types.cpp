@@ -5,9 +5,12 @@ namespace spall {
 
 const char* groupName(BodyGroup g) {
   switch (g) {
-  case BodyGroup::Particle: return "particle";
-  case BodyGroup::Indenter: return "indenter";
-  case BodyGroup::Projectile: return "projectile";
+  case BodyGroup::Particle:
+    return "particle";
+  case BodyGroup::Indenter:
+    return "indenter";
+  case BodyGroup::Projectile:
+    return "projectile";
   }
   return "?";
 }

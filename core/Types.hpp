@@ -7,11 +7,17 @@
 namespace spall {
 
 using Vec3 = Eigen::Vector3d;
-using Index = std::int32_t; // array index of a body; bodies never move in the arrays
+using Index = std::int32_t;  // array index of a body; bodies never move in the arrays
 using BodyId = std::int64_t; // stable id, independent of array position
 
 // Bits of Bodies::blocked: a blocked component keeps its prescribed velocity (forces ignored).
-enum BlockedDof : std::uint8_t { kFreeDof = 0, kBlockX = 1, kBlockY = 2, kBlockZ = 4, kBlockAll = 7 };
+enum BlockedDof : std::uint8_t {
+  kFreeDof = 0,
+  kBlockX = 1,
+  kBlockY = 2,
+  kBlockZ = 4,
+  kBlockAll = 7
+};
 
 // What a body is; engines use it to pick their targets (damper groups, tool bodies).
 enum class BodyGroup : std::uint8_t { Particle = 0, Indenter = 1, Projectile = 2 };

@@ -13,9 +13,9 @@ namespace spall {
 using std::numbers::pi;
 
 double BondLaw::force(double u) const {
-  if (u < 0) return k0 * u;                             // linear compression branch (MODEL §3)
+  if (u < 0) return k0 * u;                                 // linear compression branch (MODEL §3)
   if (u <= delta) return aSigma * std::sin(pi * u / delta); // eq. 4.14
-  return 0;                                             // past rupture: never repulsive
+  return 0;                                                 // past rupture: never repulsive
 }
 
 double BondLaw::energy(double u) const {
@@ -26,8 +26,8 @@ double BondLaw::energy(double u) const {
 
 BondLaw makeBondLaw(double area, double E, double gamma, double lambda) {
   BondLaw l;
-  const double sigma = std::sqrt(gamma * E / (2 * lambda));           // eq. 4.11
-  l.delta = std::sqrt(pi * pi * gamma * lambda / (2 * E));            // eq. 4.12
+  const double sigma = std::sqrt(gamma * E / (2 * lambda)); // eq. 4.11
+  l.delta = std::sqrt(pi * pi * gamma * lambda / (2 * E));  // eq. 4.12
   l.aSigma = area * sigma;
   l.k0 = l.aSigma * pi / l.delta; // = A_B E / lambda (Hooke, eq. 4.9)
   return l;
@@ -67,24 +67,30 @@ void BondForce::setup(Scene& s) {
 
 void BondForce::addForces(const Scene& s, const State& st, Vec3* f) {
   const Bonds& b = s.bonds;
-  parallelFor(b.size(), [&](std::size_t k) {
-    if (!b.intact[k]) {
-      bondForce_[k].setZero();
-      return;
-    }
-    const Vec3 d = st.x[b.j[k]] - st.x[b.i[k]];
-    const double len = d.norm();
-    bondForce_[k] = (law(k).force(len - b.b0[k]) / len) * d; // eq. 4.7: u = |xj - xi| - b0
-  }, 4096);
+  parallelFor(
+      b.size(),
+      [&](std::size_t k) {
+        if (!b.intact[k]) {
+          bondForce_[k].setZero();
+          return;
+        }
+        const Vec3 d = st.x[b.j[k]] - st.x[b.i[k]];
+        const double len = d.norm();
+        bondForce_[k] = (law(k).force(len - b.b0[k]) / len) * d; // eq. 4.7: u = |xj - xi| - b0
+      },
+      4096);
   // Fixed-order gather per body: independent of the thread count.
-  parallelFor(s.bodies.size(), [&](std::size_t n) {
-    Vec3 sum = Vec3::Zero();
-    for (auto e = byBody_.start[n]; e < byBody_.start[n + 1]; ++e) {
-      const auto ent = byBody_.entry[e];
-      sum += Csr::sign(ent) * bondForce_[Csr::interaction(ent)];
-    }
-    f[n] += sum;
-  }, 1024);
+  parallelFor(
+      s.bodies.size(),
+      [&](std::size_t n) {
+        Vec3 sum = Vec3::Zero();
+        for (auto e = byBody_.start[n]; e < byBody_.start[n + 1]; ++e) {
+          const auto ent = byBody_.entry[e];
+          sum += Csr::sign(ent) * bondForce_[Csr::interaction(ent)];
+        }
+        f[n] += sum;
+      },
+      1024);
 }
 
 void BondForce::step(Scene& s) {
@@ -94,11 +100,14 @@ void BondForce::step(Scene& s) {
   constexpr std::size_t chunk = 16384;
   const std::size_t nChunks = (b.size() + chunk - 1) / chunk;
   std::vector<std::vector<std::uint32_t>> found(nChunks);
-  parallelFor(nChunks, [&](std::size_t c) {
-    for (std::size_t k = c * chunk; k < std::min(b.size(), (c + 1) * chunk); ++k)
-      if (b.intact[k] && (x[b.j[k]] - x[b.i[k]]).norm() - b.b0[k] > law(k).delta)
-        found[c].push_back(static_cast<std::uint32_t>(k));
-  }, 1);
+  parallelFor(
+      nChunks,
+      [&](std::size_t c) {
+        for (std::size_t k = c * chunk; k < std::min(b.size(), (c + 1) * chunk); ++k)
+          if (b.intact[k] && (x[b.j[k]] - x[b.i[k]]).norm() - b.b0[k] > law(k).delta)
+            found[c].push_back(static_cast<std::uint32_t>(k));
+      },
+      1);
   for (const auto& list : found)
     for (auto k : list) {
       b.intact[k] = 0;

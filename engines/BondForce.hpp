@@ -14,9 +14,9 @@
 namespace spall {
 
 struct BondLaw {
-  double aSigma; // A_B sigma* [N]
-  double delta;  // rupture stretch [m]
-  double k0;     // initial / compression stiffness [N/m]
+  double aSigma;                 // A_B sigma* [N]
+  double delta;                  // rupture stretch [m]
+  double k0;                     // initial / compression stiffness [N/m]
   double force(double u) const;  // signed magnitude along i->j: > 0 attracts
   double energy(double u) const; // stored energy
   double ruptureEnergy() const { return 2 * aSigma * delta / 3.141592653589793; } // eq. 4.10
@@ -40,9 +40,9 @@ public:
 
 private:
   Lambda lambda_;
-  std::vector<BondLaw> laws_;          // distinct laws
-  std::vector<std::uint32_t> lawOf_;   // per bond
-  std::vector<Vec3> bondForce_;        // force on i of each bond at the last evaluation
+  std::vector<BondLaw> laws_;        // distinct laws
+  std::vector<std::uint32_t> lawOf_; // per bond
+  std::vector<Vec3> bondForce_;      // force on i of each bond at the last evaluation
   Csr byBody_;
   std::size_t broken_ = 0;
   double fractureEnergy_ = 0;

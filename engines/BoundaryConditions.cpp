@@ -12,13 +12,17 @@ BoundaryConditions::BoundaryConditions(Params& p)
   for (const auto& n : p.words("fix", "sides bottom",
                                "faces whose outer layer is fixed: xmin xmax ymin ymax zmin zmax, "
                                "sides (= x and y faces), bottom (= zmin), top (= zmax), none")) {
-    if (n == "sides") faces_.insert(faces_.end(), {"xmin", "xmax", "ymin", "ymax"});
-    else if (n == "bottom") faces_.push_back("zmin");
-    else if (n == "top") faces_.push_back("zmax");
+    if (n == "sides")
+      faces_.insert(faces_.end(), {"xmin", "xmax", "ymin", "ymax"});
+    else if (n == "bottom")
+      faces_.push_back("zmin");
+    else if (n == "top")
+      faces_.push_back("zmax");
     else if (n == "xmin" || n == "xmax" || n == "ymin" || n == "ymax" || n == "zmin" || n == "zmax")
       faces_.push_back(n);
     else if (n != "none")
-      p.fail("fix", "unknown face '" + n + "' (use xmin xmax ymin ymax zmin zmax sides bottom top none)");
+      p.fail("fix",
+             "unknown face '" + n + "' (use xmin xmax ymin ymax zmin zmax sides bottom top none)");
   }
 }
 
@@ -27,7 +31,8 @@ void BoundaryConditions::setup(Scene& s) {
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   double rmax = 0;
   for (std::size_t k = 0; k < b.size(); ++k)
-    if (b.group[k] == BodyGroup::Particle) lo = lo.cwiseMin(b.x[k]), hi = hi.cwiseMax(b.x[k]), rmax = std::max(rmax, b.r[k]);
+    if (b.group[k] == BodyGroup::Particle)
+      lo = lo.cwiseMin(b.x[k]), hi = hi.cwiseMax(b.x[k]), rmax = std::max(rmax, b.r[k]);
   const double depth = depthFactor_ * rmax;
   fixed_ = 0;
   for (std::size_t k = 0; k < b.size(); ++k) {
@@ -35,13 +40,15 @@ void BoundaryConditions::setup(Scene& s) {
     bool fix = false;
     for (const auto& f : faces_) {
       const int axis = f[0] - 'x';
-      fix |= f.substr(1) == "min" ? b.x[k][axis] <= lo[axis] + depth : b.x[k][axis] >= hi[axis] - depth;
+      fix |= f.substr(1) == "min" ? b.x[k][axis] <= lo[axis] + depth
+                                  : b.x[k][axis] >= hi[axis] - depth;
     }
     if (fix) b.blocked[k] = kBlockAll, b.v[k].setZero(), ++fixed_;
   }
 }
 
-void BoundaryConditions::reportSummary(const Scene&, std::map<std::string, std::string>& out) const {
+void BoundaryConditions::reportSummary(const Scene&,
+                                       std::map<std::string, std::string>& out) const {
   out["fixed_particles"] = std::to_string(fixed_);
 }
 

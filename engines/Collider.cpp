@@ -17,7 +17,8 @@ void Collider::step(Scene& s) {
   const double maxMove2 = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, x.size(), 4096), 0.0,
       [&](const auto& r, double m) {
-        for (std::size_t k = r.begin(); k != r.end(); ++k) m = std::max(m, (x[k] - xAtBuild_[k]).squaredNorm());
+        for (std::size_t k = r.begin(); k != r.end(); ++k)
+          m = std::max(m, (x[k] - xAtBuild_[k]).squaredNorm());
         return m;
       },
       [](double a, double b) { return std::max(a, b); });
@@ -30,8 +31,10 @@ void Collider::rebuild(Scene& s) {
   std::vector<Index> particles, tools;
   double rmax = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    if (b.group[k] == BodyGroup::Particle) particles.push_back(static_cast<Index>(k)), rmax = std::max(rmax, b.r[k]);
-    else tools.push_back(static_cast<Index>(k));
+    if (b.group[k] == BodyGroup::Particle)
+      particles.push_back(static_cast<Index>(k)), rmax = std::max(rmax, b.r[k]);
+    else
+      tools.push_back(static_cast<Index>(k));
   }
   if (rmax == 0)
     for (Index t : tools) rmax = std::max(rmax, b.r[t]);
@@ -47,18 +50,23 @@ void Collider::rebuild(Scene& s) {
     const double cell = 2 * rmax + skin_;
     Eigen::Array3i dims = ((hi - lo) / cell).array().floor().cast<int>() + 1;
     const std::size_t nCells = static_cast<std::size_t>(dims.x()) * dims.y() * dims.z();
-    auto cellCoord = [&](Index k) { return ((b.x[k] - lo) / cell).array().floor().cast<int>().min(dims - 1).eval(); };
+    auto cellCoord = [&](Index k) {
+      return ((b.x[k] - lo) / cell).array().floor().cast<int>().min(dims - 1).eval();
+    };
     auto cellIndex = [&](const Eigen::Array3i& q) {
-      return static_cast<std::size_t>(q.x()) + dims.x() * (q.y() + static_cast<std::size_t>(dims.y()) * q.z());
+      return static_cast<std::size_t>(q.x()) +
+             dims.x() * (q.y() + static_cast<std::size_t>(dims.y()) * q.z());
     };
     // Counting sort of particles by cell (ascending body index within a cell).
     std::vector<std::uint32_t> start(nCells + 1, 0), members(particles.size());
     std::vector<std::size_t> cellOf(particles.size());
-    for (std::size_t p = 0; p < particles.size(); ++p) ++start[(cellOf[p] = cellIndex(cellCoord(particles[p]))) + 1];
+    for (std::size_t p = 0; p < particles.size(); ++p)
+      ++start[(cellOf[p] = cellIndex(cellCoord(particles[p]))) + 1];
     for (std::size_t q = 0; q < nCells; ++q) start[q + 1] += start[q];
     {
       std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      for (std::size_t p = 0; p < particles.size(); ++p) members[fill[cellOf[p]]++] = static_cast<std::uint32_t>(particles[p]);
+      for (std::size_t p = 0; p < particles.size(); ++p)
+        members[fill[cellOf[p]]++] = static_cast<std::uint32_t>(particles[p]);
     }
     // Two passes (count, then fill) so pairs come out ordered by i whatever the thread count.
     const double sk = skin_;
@@ -79,13 +87,17 @@ void Collider::rebuild(Scene& s) {
           }
     };
     std::vector<std::uint32_t> count(particles.size() + 1, 0);
-    parallelFor(particles.size(), [&](std::size_t p) { visit(p, [&](Index) { ++count[p + 1]; }); }, 256);
+    parallelFor(
+        particles.size(), [&](std::size_t p) { visit(p, [&](Index) { ++count[p + 1]; }); }, 256);
     for (std::size_t p = 0; p < particles.size(); ++p) count[p + 1] += count[p];
     c.i.resize(count.back()), c.j.resize(count.back());
-    parallelFor(particles.size(), [&](std::size_t p) {
-      std::uint32_t w = count[p];
-      visit(p, [&](Index j) { c.i[w] = particles[p], c.j[w] = j, ++w; });
-    }, 256);
+    parallelFor(
+        particles.size(),
+        [&](std::size_t p) {
+          std::uint32_t w = count[p];
+          visit(p, [&](Index j) { c.i[w] = particles[p], c.j[w] = j, ++w; });
+        },
+        256);
   }
   // Large bodies: a direct test against every other body (once per rebuild, O(N) each).
   for (Index t : tools)
@@ -93,7 +105,8 @@ void Collider::rebuild(Scene& s) {
       const auto o = static_cast<Index>(k);
       if (o == t || (b.group[k] != BodyGroup::Particle && o < t)) continue;
       const double cut = b.r[t] + b.r[k] + skin_;
-      if ((b.x[k] - b.x[t]).squaredNorm() < cut * cut) c.i.push_back(std::min(o, t)), c.j.push_back(std::max(o, t));
+      if ((b.x[k] - b.x[t]).squaredNorm() < cut * cut)
+        c.i.push_back(std::min(o, t)), c.j.push_back(std::max(o, t));
     }
   c.byBody.build(n, c.i, c.j);
   ++c.rebuilds;

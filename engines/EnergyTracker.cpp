@@ -13,7 +13,8 @@ double get(const std::map<std::string, double>& m, const char* k) {
 } // namespace
 
 EnergyTracker::EnergyTracker(Params& p)
-    : interval_(p.integer("interval", 100, Range::closed(1, 1e12), "steps between rows of energy.csv")) {}
+    : interval_(
+          p.integer("interval", 100, Range::closed(1, 1e12), "steps between rows of energy.csv")) {}
 
 double EnergyTracker::total(const EnergyLedger& l) {
   double t = 0;

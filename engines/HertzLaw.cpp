@@ -35,27 +35,33 @@ Vec3 HertzLaw::pairForce(const Scene& s, const Vec3* x, std::size_t p) const {
   const double overlap = ri + rj - dist;
   if (overlap <= 0) return Vec3::Zero();
   const double rStar = ri * rj / (ri + rj);
-  const double f = 4.0 / 3.0 * eStar(s, p) * std::sqrt(rStar) * overlap * std::sqrt(overlap); // eq. 4.6
+  const double f =
+      4.0 / 3.0 * eStar(s, p) * std::sqrt(rStar) * overlap * std::sqrt(overlap); // eq. 4.6
   return (-f / dist) * d;
 }
 
 void HertzLaw::addForces(const Scene& s, const State& st, Vec3* f) {
   const auto& c = s.contacts;
   pairForce_.resize(c.size());
-  parallelFor(c.size(), [&](std::size_t p) { pairForce_[p] = pairForce(s, st.x, p); }, 4096);
-  parallelFor(s.bodies.size(), [&](std::size_t n) {
-    Vec3 sum = Vec3::Zero();
-    for (auto e = c.byBody.start[n]; e < c.byBody.start[n + 1]; ++e)
-      sum += Csr::sign(c.byBody.entry[e]) * pairForce_[Csr::interaction(c.byBody.entry[e])];
-    f[n] += sum;
-  }, 1024);
+  parallelFor(
+      c.size(), [&](std::size_t p) { pairForce_[p] = pairForce(s, st.x, p); }, 4096);
+  parallelFor(
+      s.bodies.size(),
+      [&](std::size_t n) {
+        Vec3 sum = Vec3::Zero();
+        for (auto e = c.byBody.start[n]; e < c.byBody.start[n + 1]; ++e)
+          sum += Csr::sign(c.byBody.entry[e]) * pairForce_[Csr::interaction(c.byBody.entry[e])];
+        f[n] += sum;
+      },
+      1024);
 }
 
 Vec3 HertzLaw::contactForceOn(const Scene& s, Index body) const {
   const auto& c = s.contacts;
   Vec3 sum = Vec3::Zero();
   for (auto e = c.byBody.start[body]; e < c.byBody.start[body + 1]; ++e)
-    sum += Csr::sign(c.byBody.entry[e]) * pairForce(s, s.bodies.x.data(), Csr::interaction(c.byBody.entry[e]));
+    sum += Csr::sign(c.byBody.entry[e]) *
+           pairForce(s, s.bodies.x.data(), Csr::interaction(c.byBody.entry[e]));
   return sum;
 }
 

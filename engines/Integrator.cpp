@@ -10,7 +10,8 @@ namespace spall {
 
 Integrator::Integrator(Params& p)
     : dtGiven_(p.realOrAuto("dt", Range::positive(), "time step [s], or auto (safety * dt_crit)")),
-      safety_(p.real("dt_safety", 0.5, Range{0, 1, true, false}, "fraction of dt_crit used by dt = auto [-]")),
+      safety_(p.real("dt_safety", 0.5, Range{0, 1, true, false},
+                     "fraction of dt_crit used by dt = auto [-]")),
       force_(p.boolean("force_dt", false, "accept a dt above the critical estimate")) {}
 
 double criticalTimeStep(const Scene& s) {

@@ -33,7 +33,8 @@ private:
   double dtCrit_ = 0;
 };
 
-// 2 / omega_max from the force engines' stiffness bounds over the free bodies (inf if no stiffness).
+// 2 / omega_max from the force engines' stiffness bounds over the free bodies (inf if no
+// stiffness).
 double criticalTimeStep(const Scene& s);
 
 } // namespace spall

@@ -12,14 +12,18 @@ public:
   explicit LocalDamper(Params& p);
   Stage forceStage() const override { return Stage::AfterForce; }
   void addForces(const Scene& s, const State& st, Vec3* f) override;
-  void acceptEvaluation(double weightSeconds) override { dissipated_ -= weightSeconds * lastPower_; }
-  void reportEnergy(const Scene&, EnergyLedger& l) const override { l.dissipated["damping"] += dissipated_; }
+  void acceptEvaluation(double weightSeconds) override {
+    dissipated_ -= weightSeconds * lastPower_;
+  }
+  void reportEnergy(const Scene&, EnergyLedger& l) const override {
+    l.dissipated["damping"] += dissipated_;
+  }
 
 private:
   double alpha_;
   bool damps_[3] = {false, false, false}; // indexed by BodyGroup
-  double lastPower_ = 0;  // sum F_D . v of the last evaluation (<= 0)
-  double dissipated_ = 0; // integrated with the integrator's weights [J]
+  double lastPower_ = 0;                  // sum F_D . v of the last evaluation (<= 0)
+  double dissipated_ = 0;                 // integrated with the integrator's weights [J]
 };
 
 } // namespace spall

@@ -17,18 +17,24 @@ void Rk4Integrator::step(Scene& s) {
     s.acceptEvaluation(w[k] * h / 6);
     if (k == 0) b.f = f_;
     const double next = k < 3 ? c[k + 1] * h : 0;
-    parallelFor(n, [&](std::size_t i) {
-      const Vec3 a = acceleration(f_[i], b.m[i], b.blocked[i]);
-      dx_[i] += w[k] * vt_[i];
-      dv_[i] += w[k] * a;
-      xt_[i] = b.x[i] + next * vt_[i]; // uses this stage's velocity before it is replaced
-      vt_[i] = b.v[i] + next * a;
-    }, 2048);
+    parallelFor(
+        n,
+        [&](std::size_t i) {
+          const Vec3 a = acceleration(f_[i], b.m[i], b.blocked[i]);
+          dx_[i] += w[k] * vt_[i];
+          dv_[i] += w[k] * a;
+          xt_[i] = b.x[i] + next * vt_[i]; // uses this stage's velocity before it is replaced
+          vt_[i] = b.v[i] + next * a;
+        },
+        2048);
   }
-  parallelFor(n, [&](std::size_t i) {
-    b.x[i] += h / 6 * dx_[i];
-    b.v[i] += h / 6 * dv_[i];
-  }, 2048);
+  parallelFor(
+      n,
+      [&](std::size_t i) {
+        b.x[i] += h / 6 * dx_[i];
+        b.v[i] += h / 6 * dv_[i];
+      },
+      2048);
 }
 
 } // namespace spall

@@ -17,9 +17,9 @@ void RuptureLog::step(Scene& s) {
   char buf[160];
   for (; written_ < s.ruptures.size(); ++written_) {
     const RuptureEvent& e = s.ruptures[written_];
-    std::snprintf(buf, sizeof buf, "%lld,%.17g,%zu,%lld,%lld,%.17g,%.17g,%.17g,", static_cast<long long>(e.step),
-                  e.time, e.bond, static_cast<long long>(e.a), static_cast<long long>(e.b), e.midpoint.x(),
-                  e.midpoint.y(), e.midpoint.z());
+    std::snprintf(buf, sizeof buf, "%lld,%.17g,%zu,%lld,%lld,%.17g,%.17g,%.17g,",
+                  static_cast<long long>(e.step), e.time, e.bond, static_cast<long long>(e.a),
+                  static_cast<long long>(e.b), e.midpoint.x(), e.midpoint.y(), e.midpoint.z());
     out_ << buf << e.cause << '\n';
   }
 }

@@ -13,13 +13,18 @@ void VelocityVerlet::step(Scene& s) {
   Bodies& b = s.bodies;
   const double h = s.dt;
   b.f = f_;
-  parallelFor(b.size(), [&](std::size_t i) {
-    b.v[i] += 0.5 * h * acceleration(f_[i], b.m[i], b.blocked[i]);
-    b.x[i] += h * b.v[i];
-  }, 2048);
+  parallelFor(
+      b.size(),
+      [&](std::size_t i) {
+        b.v[i] += 0.5 * h * acceleration(f_[i], b.m[i], b.blocked[i]);
+        b.x[i] += h * b.v[i];
+      },
+      2048);
   s.evaluateForces(State{b.x.data(), b.v.data(), s.time + h}, f_);
   s.acceptEvaluation(h);
-  parallelFor(b.size(), [&](std::size_t i) { b.v[i] += 0.5 * h * acceleration(f_[i], b.m[i], b.blocked[i]); }, 2048);
+  parallelFor(
+      b.size(),
+      [&](std::size_t i) { b.v[i] += 0.5 * h * acceleration(f_[i], b.m[i], b.blocked[i]); }, 2048);
 }
 
 } // namespace spall

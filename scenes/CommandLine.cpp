@@ -22,21 +22,26 @@ void listEngines(const RunOptions& opt) {
       std::cout << "    (has required parameters)\n";
     }
     for (const auto& d : c.docs())
-      std::cout << "    " << d.key.substr(name.size() + 1) << " = " << d.def << "    ; " << d.doc << "\n";
+      std::cout << "    " << d.key.substr(name.size() + 1) << " = " << d.def << "    ; " << d.doc
+                << "\n";
   }
 }
 } // namespace
 
 namespace {
-CommandLine parse(int argc, char** argv, const std::string& usage, const std::string& defaults, Defaults mode,
-                  const std::map<std::string, std::string>* presets) {
+CommandLine parse(int argc, char** argv, const std::string& usage, const std::string& defaults,
+                  Defaults mode, const std::map<std::string, std::string>* presets) {
   po::options_description desc("options");
-  desc.add_options()("help,h", "print this help")("set,s", po::value<std::vector<std::string>>()->composing(),
-                                                    "override a parameter: section.key=value")(
-      "threads,t", po::value<int>()->default_value(0), "worker threads (0: all cores)")(
-      "plugin,p", po::value<std::vector<std::string>>()->composing(), "load an engine plugin library")(
-      "list-engines", "list engines and their parameters")("no-progress", "no progress line");
-  if (presets) desc.add_options()("preset", po::value<std::string>()->default_value("default"), "named preset");
+  desc.add_options()("help,h", "print this help")(
+      "set,s", po::value<std::vector<std::string>>()->composing(),
+      "override a parameter: section.key=value")("threads,t", po::value<int>()->default_value(0),
+                                                 "worker threads (0: all cores)")(
+      "plugin,p", po::value<std::vector<std::string>>()->composing(),
+      "load an engine plugin library")("list-engines", "list engines and their parameters")(
+      "no-progress", "no progress line");
+  if (presets)
+    desc.add_options()("preset", po::value<std::string>()->default_value("default"),
+                       "named preset");
   po::options_description hidden;
   hidden.add_options()("scene", po::value<std::vector<std::string>>(), "scene file");
   po::options_description all;
@@ -66,7 +71,8 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
     return cl;
   }
   const bool haveFile = vm.count("scene") != 0;
-  if (mode == Defaults::Underlay || !haveFile) cl.config = Config::fromString(defaults, "built-in scene");
+  if (mode == Defaults::Underlay || !haveFile)
+    cl.config = Config::fromString(defaults, "built-in scene");
   if (presets) {
     const auto name = vm["preset"].as<std::string>();
     const auto it = presets->find(name);
@@ -80,7 +86,8 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
   }
   if (haveFile) {
     const auto files = vm["scene"].as<std::vector<std::string>>();
-    if (files.size() > 1) throw ConfigError("give one scene file, got " + std::to_string(files.size()));
+    if (files.size() > 1)
+      throw ConfigError("give one scene file, got " + std::to_string(files.size()));
     cl.config.merge(Config::fromFile(files[0]));
   }
   if (vm.count("set"))
@@ -89,12 +96,13 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
 }
 } // namespace
 
-CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, const std::string& defaults,
-                             Defaults mode) {
+CommandLine parseCommandLine(int argc, char** argv, const std::string& usage,
+                             const std::string& defaults, Defaults mode) {
   return parse(argc, argv, usage, defaults, mode, nullptr);
 }
 
-CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, const std::string& base,
+CommandLine parseCommandLine(int argc, char** argv, const std::string& usage,
+                             const std::string& base,
                              const std::map<std::string, std::string>& presets) {
   return parse(argc, argv, usage, base, Defaults::Underlay, &presets);
 }

@@ -19,17 +19,18 @@ struct CommandLine {
 
 // How the executable's embedded INI text combines with a scene file given on the command line.
 enum class Defaults {
-  Underlay,     // the file overrides the defaults key by key (scene executables)
-  WhenNoFile    // a complete scene used only when no file is given (spall-run)
+  Underlay,  // the file overrides the defaults key by key (scene executables)
+  WhenNoFile // a complete scene used only when no file is given (spall-run)
 };
 
 // Parses argv; throws ConfigError for bad arguments.
-CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, const std::string& defaults,
-                             Defaults mode = Defaults::Underlay);
+CommandLine parseCommandLine(int argc, char** argv, const std::string& usage,
+                             const std::string& defaults, Defaults mode = Defaults::Underlay);
 
 // For scene executables with named presets (INI texts layered over `base`): adds
 // --preset NAME (default "default"; the choice is recorded as run.preset).
-CommandLine parseCommandLine(int argc, char** argv, const std::string& usage, const std::string& base,
+CommandLine parseCommandLine(int argc, char** argv, const std::string& usage,
+                             const std::string& base,
                              const std::map<std::string, std::string>& presets);
 
 // Runs body() and turns errors into one line on stderr and exit code 1 (2 for internal errors).

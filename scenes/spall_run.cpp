@@ -1,5 +1,6 @@
 // spall-run: the generic scene runner. Builds a scene from an INI file (format in README.md),
-// (or, without one, the built-in scenes/default_impact.ini), runs it and writes the engines' outputs plus final.csv and summary.json into run.output.
+// (or, without one, the built-in scenes/default_impact.ini), runs it and writes the engines'
+// outputs plus final.csv and summary.json into run.output.
 #include "DefaultImpact.hpp"
 #include "scenes/CommandLine.hpp"
 #include <iostream>
@@ -13,7 +14,8 @@ int main(int argc, char** argv) {
     run.execute();
     run.writeSummary();
     std::cout << "spall-run: " << run.scene().stepIndex << " steps, " << run.scene().ruptures.size()
-              << " bonds broken, " << run.wallSeconds() << " s; results in " << run.outputDir() << "\n";
+              << " bonds broken, " << run.wallSeconds() << " s; results in " << run.outputDir()
+              << "\n";
     return 0;
   });
 }

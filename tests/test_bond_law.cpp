@@ -43,7 +43,7 @@ TEST_CASE("bond constants follow eqs. 4.11 and 4.12 with the atomic bond length"
   const Material m; // YSZ defaults: E 200 GPa, gamma 1.4 J/m^2, lambda 0.52 nm
   const BondLaw law = makeBondLaw(std::pow(116e-9, 2), m.E, m.gamma, m.lambda);
   const double sigma = std::sqrt(m.gamma * m.E / (2 * m.lambda));
-  CHECK(sigma == Approx(16.4e9).epsilon(0.003)); // MODEL §3: sigma* ~ 16.4 GPa
+  CHECK(sigma == Approx(16.4e9).epsilon(0.003));       // MODEL §3: sigma* ~ 16.4 GPa
   CHECK(law.delta == Approx(0.134e-9).epsilon(0.003)); // MODEL §3: delta ~ 0.134 nm
   CHECK(law.k0 == Approx(std::pow(116e-9, 2) * m.E / m.lambda).epsilon(1e-12)); // Hooke, eq. 4.9
   // Full separation releases A_B 2 sigma* delta / pi = A_B gamma (eq. 4.10 with gamma_B = gamma):
@@ -63,7 +63,7 @@ TEST_CASE("bond force at u = delta/2 is A_B sigma*, zero past delta and after ru
   };
   CHECK(forceAt(law.delta / 2) == Approx(law.aSigma).epsilon(1e-12));
   CHECK(forceAt(-1e-12) == Approx(-law.k0 * 1e-12).epsilon(1e-9)); // linear compression, repulsive
-  CHECK(forceAt(1.01 * law.delta) == 0.0);                          // within a step: no repulsion
+  CHECK(forceAt(1.01 * law.delta) == 0.0);                         // within a step: no repulsion
   s->step();                                                       // commit: the bond breaks
   REQUIRE(s->bonds.intact[0] == 0);
   REQUIRE(s->ruptures.size() == 1);

@@ -44,12 +44,15 @@ TEST_CASE("an unknown key is an error naming file and line") {
 }
 
 TEST_CASE("a wrong type is an error") {
-  CHECK_THAT(errorOf(std::string(kBase) + "[collider]\nskin = wide\n"), Contains("collider.skin") && Contains("not a number"));
-  CHECK_THAT(errorOf(std::string(kBase) + "[bond_force]\nlambda = long\n"), Contains("not one of: atomic, pair_distance"));
+  CHECK_THAT(errorOf(std::string(kBase) + "[collider]\nskin = wide\n"),
+             Contains("collider.skin") && Contains("not a number"));
+  CHECK_THAT(errorOf(std::string(kBase) + "[bond_force]\nlambda = long\n"),
+             Contains("not one of: atomic, pair_distance"));
 }
 
 TEST_CASE("an out-of-range value is an error") {
-  CHECK_THAT(errorOf(std::string(kBase) + "[lattice]\nporosity = 1.2\n"), Contains("lattice.porosity") && Contains("out of range"));
+  CHECK_THAT(errorOf(std::string(kBase) + "[lattice]\nporosity = 1.2\n"),
+             Contains("lattice.porosity") && Contains("out of range"));
   CHECK_THAT(errorOf(std::string(kBase) + "[lattice]\nradius = -1\n"), Contains("out of range"));
 }
 
@@ -66,8 +69,9 @@ TEST_CASE("a time step above the critical estimate is refused with the estimate"
   auto s = test::sceneFromIni(kBase);
   const double crit = s->find<Integrator>()->criticalStep();
   REQUIRE(s->dt == Approx(0.5 * crit)); // dt = auto: half the estimate
-  const auto msg = errorOf(std::string(kBase) + "[rk4]\ndt = " + std::to_string(2 * crit * 1e12) + "e-12\n");
+  const auto msg =
+      errorOf(std::string(kBase) + "[rk4]\ndt = " + std::to_string(2 * crit * 1e12) + "e-12\n");
   CHECK_THAT(msg, Contains("above the critical time step estimate"));
-  CHECK_NOTHROW(test::sceneFromIni(std::string(kBase) + "[rk4]\ndt = " + std::to_string(2 * crit * 1e12) +
-                                   "e-12\nforce_dt = true\n"));
+  CHECK_NOTHROW(test::sceneFromIni(std::string(kBase) + "[rk4]\ndt = " +
+                                   std::to_string(2 * crit * 1e12) + "e-12\nforce_dt = true\n"));
 }

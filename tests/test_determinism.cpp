@@ -51,6 +51,7 @@ TEST_CASE("1 and 2 threads give bitwise-identical positions, velocities and rupt
   for (std::size_t k = 0; k < one.ruptures.size(); ++k) {
     CHECK(one.ruptures[k].bond == two.ruptures[k].bond);
     CHECK(one.ruptures[k].step == two.ruptures[k].step);
-    CHECK(std::memcmp(one.ruptures[k].midpoint.data(), two.ruptures[k].midpoint.data(), sizeof(Vec3)) == 0);
+    CHECK(std::memcmp(one.ruptures[k].midpoint.data(), two.ruptures[k].midpoint.data(),
+                      sizeof(Vec3)) == 0);
   }
 }

@@ -68,7 +68,8 @@ TEST_CASE("velocity Verlet: bounded, second-order energy error") {
   const Drift a = relativeDrift(*coarse, 1000);
   const Drift b = relativeDrift(*coarse, 1000); // the next 1000 steps: no growth (bounded)
   const Drift fine = relativeDrift(*block("velocity_verlet", 1.0 / 16), 2000);
-  INFO("max error first 1000 steps " << a.max << ", next 1000 " << b.max << ", at dt/2 " << fine.max);
+  INFO("max error first 1000 steps " << a.max << ", next 1000 " << b.max << ", at dt/2 "
+                                     << fine.max);
   CHECK(b.max < 2 * a.max);
   CHECK(a.max / fine.max == Approx(4).epsilon(0.25));
 }

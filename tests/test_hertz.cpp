@@ -60,8 +60,9 @@ dt = %.17g
   REQUIRE(tEnd > tStart);
   const double duration = tEnd - tStart;
   const double rebound = (b.v[1] - b.v[0]).x();
-  INFO("t_c " << duration << " vs " << tc << ", rebound " << rebound << ", F_max " << peak << " vs " << fMax);
-  CHECK(duration == Approx(tc).epsilon(0.01));  // issue: within 1 %
-  CHECK(rebound == Approx(v).epsilon(0.005));   // elastic: rebound speed = impact speed
-  CHECK(peak == Approx(fMax).epsilon(0.001));   // 4000 steps per contact resolve the peak
+  INFO("t_c " << duration << " vs " << tc << ", rebound " << rebound << ", F_max " << peak << " vs "
+              << fMax);
+  CHECK(duration == Approx(tc).epsilon(0.01)); // issue: within 1 %
+  CHECK(rebound == Approx(v).epsilon(0.005));  // elastic: rebound speed = impact speed
+  CHECK(peak == Approx(fMax).epsilon(0.001));  // 4000 steps per contact resolve the peak
 }

@@ -64,7 +64,8 @@ dt_safety = 0.5
   for (std::size_t k = 0; k < b.size(); ++k)
     if (b.x[k].x() > xmax - 0.5 * a) reaction += f[k].x();
   const auto* bf = s->find<BondForce>();
-  // Stiffness per class from the engine's own laws (face, edge, corner have b0 = a, sqrt2 a, sqrt3 a).
+  // Stiffness per class from the engine's own laws (face, edge, corner have b0 = a, sqrt2 a, sqrt3
+  // a).
   double kc[3] = {0, 0, 0};
   for (std::size_t k = 0; k < s->bonds.size(); ++k)
     kc[std::lround(std::pow(s->bonds.b0[k] / a, 2)) - 1] = bf->law(k).k0;
@@ -78,7 +79,8 @@ TEST_CASE("uniaxial strain of a dense block gives the analytic lattice stiffness
   const Material ysz;
   SECTION("lambda = atomic, compression (linear branch)") {
     const Result r = compress("atomic", -1e-4);
-    INFO("reaction " << r.measured << " N, lattice value " << r.expected << " N, C11 " << r.c11 << " Pa");
+    INFO("reaction " << r.measured << " N, lattice value " << r.expected << " N, C11 " << r.c11
+                     << " Pa");
     CHECK(r.measured == Approx(r.expected).epsilon(0.02));
     const double k = std::pow(116e-9, 2) * ysz.E / ysz.lambda;
     CHECK(r.c11 == Approx(13 * k / (3 * 116e-9)).epsilon(1e-9)); // MODEL §3: ~190 TPa
@@ -90,7 +92,8 @@ TEST_CASE("uniaxial strain of a dense block gives the analytic lattice stiffness
   }
   SECTION("lambda = pair distance") {
     const Result r = compress("pair_distance", -1e-4);
-    INFO("reaction " << r.measured << " N, lattice value " << r.expected << " N, C11/E " << r.c11 / ysz.E);
+    INFO("reaction " << r.measured << " N, lattice value " << r.expected << " N, C11/E "
+                     << r.c11 / ysz.E);
     CHECK(r.measured == Approx(r.expected).epsilon(0.02));
     CHECK(r.c11 / ysz.E == Approx(1 + std::sqrt(2.0) + 4 / (3 * std::sqrt(3.0))).epsilon(1e-9));
   }

@@ -16,7 +16,9 @@ LatticeReport build(Scene& s, double porosity, std::uint64_t seed, int n = 10) {
   spec.seed = seed;
   return buildLattice(s, spec);
 }
-std::set<BodyId> ids(const Scene& s) { return {s.bodies.id.begin(), s.bodies.id.end()}; }
+std::set<BodyId> ids(const Scene& s) {
+  return {s.bodies.id.begin(), s.bodies.id.end()};
+}
 } // namespace
 
 TEST_CASE("dense lattice: particle and per-class bond counts") {
@@ -24,10 +26,10 @@ TEST_CASE("dense lattice: particle and per-class bond counts") {
   const int n = 10;
   const auto r = build(s, 0, 1, n);
   CHECK(r.particles == 1000u);
-  CHECK(r.bondsByClass[0] == 3u * n * n * (n - 1));       // face
-  CHECK(r.bondsByClass[1] == 6u * n * (n - 1) * (n - 1)); // edge
+  CHECK(r.bondsByClass[0] == 3u * n * n * (n - 1));             // face
+  CHECK(r.bondsByClass[1] == 6u * n * (n - 1) * (n - 1));       // edge
   CHECK(r.bondsByClass[2] == 4u * (n - 1) * (n - 1) * (n - 1)); // corner
-  CHECK(s.bodies.m[0] == Approx(6060 * std::pow(116e-9, 3)));  // MODEL §1: m = rho a^3
+  CHECK(s.bodies.m[0] == Approx(6060 * std::pow(116e-9, 3)));   // MODEL §1: m = rho a^3
   for (std::size_t k = 0; k < s.bonds.size(); ++k) {
     const double len = (s.bodies.x[s.bonds.j[k]] - s.bodies.x[s.bonds.i[k]]).norm();
     CHECK(s.bonds.b0[k] == len); // every bond starts relaxed
@@ -58,7 +60,8 @@ TEST_CASE("porosity deletes round(p N) sites, nested for one seed") {
   CHECK(ids(other) != b);
   // Bonds join only present lattice neighbours: at most 26 per particle.
   std::vector<int> degree(hi.bodies.size(), 0);
-  for (std::size_t k = 0; k < hi.bonds.size(); ++k) ++degree[hi.bonds.i[k]], ++degree[hi.bonds.j[k]];
+  for (std::size_t k = 0; k < hi.bonds.size(); ++k)
+    ++degree[hi.bonds.i[k]], ++degree[hi.bonds.j[k]];
   CHECK(*std::max_element(degree.begin(), degree.end()) <= 26);
 }
 

@@ -54,7 +54,8 @@ TEST_CASE("RK4 is fourth order: halving dt cuts the error 16x") {
 }
 
 TEST_CASE("velocity Verlet is second order: halving dt cuts the error 4x") {
-  const double e1 = errorAfterTenPeriods("velocity_verlet", 0.2), e2 = errorAfterTenPeriods("velocity_verlet", 0.1);
+  const double e1 = errorAfterTenPeriods("velocity_verlet", 0.2),
+               e2 = errorAfterTenPeriods("velocity_verlet", 0.1);
   const double ratio = e1 / e2;
   INFO("error at w dt = 0.2: " << e1 << ", at 0.1: " << e2 << ", ratio " << ratio);
   CHECK(ratio == Approx(4).epsilon(0.10));

@@ -1,7 +1,7 @@
 // The project's own random numbers (MODEL §2).
 #include "core/Rng.hpp"
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 using spall::Rng;
