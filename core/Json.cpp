@@ -44,7 +44,10 @@ std::string object(const std::map<std::string, std::string>& members) {
   std::string o = "{";
   bool first = true;
   for (const auto& [k, v] : members) {
-    o += (first ? "\n  " : ",\n  ") + quote(k) + ": " + v;
+    std::string value = v; // indent nested objects one level deeper
+    for (std::size_t at = value.find('\n'); at != std::string::npos; at = value.find('\n', at + 3))
+      value.replace(at, 1, "\n  ");
+    o += (first ? "\n  " : ",\n  ") + quote(k) + ": " + value;
     first = false;
   }
   return o + (first ? "}" : "\n}");

@@ -1,6 +1,7 @@
 #include "core/Registry.hpp"
 #include "core/Error.hpp"
 #include <dlfcn.h>
+#include <filesystem>
 
 namespace spall {
 
@@ -48,6 +49,9 @@ const std::string& Registry::summary(const std::string& name) const {
 void Registry::loadPlugin(const std::string& path) {
   // dlopen searches system paths for names without a slash; a user means a file here.
   const std::string file = path.find('/') == std::string::npos ? "./" + path : path;
+  std::error_code ec;
+  const auto canonical = std::filesystem::weakly_canonical(file, ec).string();
+  if (!loaded_.insert(ec ? file : canonical).second) return; // given twice (file and --plugin)
   // Plugins stay loaded for the process lifetime: engines created from them keep vtables there.
   void* h = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!h) throw ConfigError("cannot load plugin '" + path + "': " + ::dlerror());

@@ -5,6 +5,7 @@
 #include "core/Engine.hpp"
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ private:
     EngineFactory make;
   };
   std::map<std::string, Item> items_;
+  std::set<std::string> loaded_; // plugin files already loaded
 };
 
 void registerBuiltinEngines(Registry& r); // engines/Builtin.cpp

@@ -35,9 +35,11 @@ void EnergyTracker::record(const Scene& s) {
   const EnergyLedger l = s.energy();
   last_ = total(l);
   maxDrift_ = std::max(maxDrift_, std::abs(last_ - initial_));
+  double externalTotal = 0; // every load's work (indenter, plugins such as gravity)
+  for (const auto& [k, v] : l.externalWork) externalTotal += v;
   csv_.row({static_cast<double>(s.stepIndex), s.time, get(l.potential, "kinetic"),
             get(l.potential, "bond"), get(l.potential, "contact"), get(l.dissipated, "damping"),
-            get(l.dissipated, "fracture"), get(l.externalWork, "external"), last_});
+            get(l.dissipated, "fracture"), externalTotal, last_});
   lastStep_ = s.stepIndex;
 }
 
