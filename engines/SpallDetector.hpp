@@ -1,0 +1,61 @@
+#pragma once
+// Spall (fragment) detection, MODEL.md §3 and §7 (thesis 4.1.4, Fig. 4.5): particles connected
+// through intact bonds form components; a component holding a fixed body (blocked == kBlockAll,
+// the side layers of MODEL §7) is anchored, every other one has separated from the sample. The
+// definition is topological: a fragment counts as detached from the moment its last bond to the
+// anchored assembly breaks, even while contacts still press it against the crater.
+//
+// The spall_detector engine runs findFragments every `interval` steps into fragments.csv and at
+// the end of the run into the summary.
+#include "core/Config.hpp"
+#include "core/CsvSeries.hpp"
+#include "core/Engine.hpp"
+#include <optional>
+#include <vector>
+
+namespace spall {
+
+struct Fragment {
+  Index label = -1;             // smallest body index in the component (independent of bond order)
+  std::size_t size = 0;         // particle count
+  double mass = 0;              // [kg]
+  Vec3 centre = Vec3::Zero();   // centre of mass [m]
+  Vec3 velocity = Vec3::Zero(); // mass-weighted mean velocity = velocity of the centre of mass
+};
+
+struct FragmentReport {
+  std::vector<Fragment> fragments; // detached components of >= minSize particles, largest first
+  std::size_t freeParticles = 0;   // detached single particles
+  std::size_t smallClusters = 0;   // detached components of 2 .. minSize-1 particles
+  std::size_t smallClusterParticles = 0;
+  std::size_t detachedParticles = 0; // particles in all detached components
+  std::size_t components = 0;        // all components, anchored ones included
+  std::size_t minSize = 2;
+};
+
+// Components of the microstructure particles (group "particle"; tool bodies are not bonded) over
+// intact bonds. Union-find with path halving; every root is the smallest index of its component,
+// so labels and the report are the same whatever the bond order. Ties in size are ordered by label.
+FragmentReport findFragments(const Scene& s, std::size_t minSize = 2);
+
+class SpallDetector : public Engine {
+public:
+  explicit SpallDetector(Params& p);
+  Stage stage() const override { return Stage::Output; }
+  void setup(Scene& s) override;
+  void step(Scene& s) override;
+  void finish(Scene& s) override;
+  void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
+  const FragmentReport& last() const { return last_; }
+
+private:
+  void detect(const Scene& s);
+  std::int64_t interval_;
+  std::size_t minSize_;
+  CsvSeries csv_;
+  FragmentReport last_;
+  std::int64_t lastStep_ = -1;
+  std::optional<double> firstDetachment_; // time of the first detection of a detached particle [s]
+};
+
+} // namespace spall

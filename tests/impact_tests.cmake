@@ -1,0 +1,13 @@
+# Impact engines and the impact scene (MODEL.md §7-8). include() this after find_package(Catch2 2)
+# and include(Catch), in a project with the spall target and scenes/impact.cmake.
+add_executable(test_impact ${CMAKE_CURRENT_LIST_DIR}/test_impact.cpp)
+target_link_libraries(test_impact PRIVATE spall Catch2::Catch2WithMain)
+catch_discover_tests(test_impact)
+
+# End to end: the smoke preset runs to completion and prints the impact summary.
+add_test(NAME impact_smoke
+         COMMAND spall-impact --preset smoke --no-progress
+                 --set run.output=${CMAKE_CURRENT_BINARY_DIR}/impact_smoke)
+set_tests_properties(impact_smoke PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION
+  "max contact force [0-9.e+-]+ mN.*crater depth [-0-9.e+]+ nm.*outcome (rebound|residual|perforated).*broken bonds [0-9]+.*fragments [0-9]+.*results in")
