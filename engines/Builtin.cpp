@@ -5,6 +5,8 @@
 #include "engines/Collider.hpp"
 #include "engines/EnergyTracker.hpp"
 #include "engines/HertzLaw.hpp"
+#include "engines/ImpactRecorder.hpp"
+#include "engines/IndenterController.hpp"
 #include "engines/LocalDamper.hpp"
 #include "engines/Rk4Integrator.hpp"
 #include "engines/RuptureLog.hpp"
@@ -31,6 +33,8 @@ void registerBuiltinEngines(Registry& r) {
   r.add("energy_tracker", "energy balance time series (energy.csv)", make<EnergyTracker>());
   r.add("rupture_log", "bond ruptures as they happen (ruptures.csv)", make<RuptureLog>());
   registerVtkRecorder(r);
+  registerImpactEngines(r);
+  registerIndentationEngines(r);
 }
 
 } // namespace spall

@@ -1,0 +1,399 @@
+// spall_bench: speed and memory figures for the hot engines (DESIGN.md "Data layout and speed").
+//
+// Scenes: porous YSZ blocks from spall::buildLattice (15 % porosity, 26-neighbour bonds, R = 58 nm)
+// of 23^3 (~10k particles) and 49^3 (~100k particles) lattice sites. Every particle gets a small
+// random displacement (+-5 % of the bond rupture stretch delta per component, so bonds are
+// stretched or compressed well below rupture and about half of the face neighbours overlap:
+// real Hertz contacts) and a small random velocity (+-0.5 m/s per component). All engines are
+// created through spall::Registry with default parameters (dt = auto).
+//
+// Timing: every benchmark uses manual time measured with steady_clock around exactly the work of
+// interest (UseManualTime), so state restores between iterations are not counted. The figures
+// (ns_per_bond, ns_per_contact, ms_per_step, ...) are plain counters computed from that time, so
+// their units are exactly what their names say. Arguments: sites per edge, TBB threads
+// (spall::ThreadLimit, created inside the benchmark function).
+//
+// Benchmarks (run them all with tools/bench.sh, which prints a table and the ratios):
+//   BM_Memory        resident memory of the 49^3 scene with the RK4 engine list (runs first)
+//   BM_BondForce     BondForce::addForces, one evaluation
+//   BM_HertzLaw      HertzLaw::addForces, one evaluation
+//   BM_Rk4Step       Scene::step: collider, bond_force, hertz_law, local_damper, rk4
+//   BM_VerletStep    the same list with velocity_verlet instead of rk4
+//   BM_Rk4StepBreak  the RK4 step of a block stretched isotropically so that u = 0.65 delta for
+//                    face bonds: all corner bonds (u = 1.13 delta), most edge bonds (0.92 delta
+//                    + noise) and a few face bonds exceed delta and break during the timed step
+//                    (the state, bond flags included, is restored before each iteration);
+//                    about 31 % of all bonds break per step. The stretched block has no Hertz
+//                    overlaps (its candidate pairs are still evaluated).
+// BM_Rk4Step restores its state before each iteration too, so the two RK4 cases are measured the
+// same way. Each size/thread case runs 3 repetitions (aggregates: mean, median, stddev, cv, min).
+#include "core/Config.hpp"
+#include "core/Microstructure.hpp"
+#include "core/Parallel.hpp"
+#include "core/Registry.hpp"
+#include "core/Rng.hpp"
+#include "core/Scene.hpp"
+#include "engines/BondForce.hpp"
+#include "engines/HertzLaw.hpp"
+#include <algorithm>
+#include <benchmark/benchmark.h>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <malloc.h>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace spall;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kRadius = 58e-9;      // particle radius [m]
+constexpr double kPorosity = 0.15;     // fraction of deleted lattice sites
+constexpr double kNoise = 0.05;        // displacement amplitude per component, in units of delta
+constexpr double kSpeed = 0.5;         // velocity amplitude per component [m/s]
+constexpr double kBreakStretch = 0.65; // isotropic stretch of the breaking case: u_face / delta
+
+enum class Kind { Rk4, Verlet, Break };
+
+const char* integratorOf(Kind k) {
+  return k == Kind::Verlet ? "velocity_verlet" : "rk4";
+}
+
+double ruptureStretch() {
+  const Material m{};
+  return makeBondLaw(1.0, m.E, m.gamma, m.lambda).delta; // delta does not depend on the area
+}
+
+// Builds the block and the engine list (set up). Kind::Break stretches the block isotropically by
+// kBreakStretch * delta per lattice spacing before the random displacements.
+void buildScene(Scene& s, LatticeReport& rep, int sites, Kind kind) {
+  LatticeSpec spec;
+  spec.radius = kRadius;
+  spec.size = Vec3::Constant(sites * 2 * kRadius);
+  spec.porosity = kPorosity;
+  spec.seed = 1;
+  rep = buildLattice(s, spec);
+
+  const double delta = ruptureStretch();
+  const double a = rep.spacing;
+  const double strain = kind == Kind::Break ? kBreakStretch * delta / a : 0.0;
+  const Vec3 centre = spec.origin + 0.5 * spec.size;
+  Rng rng(42);
+  auto sym = [&](double amp) { return amp * (2 * rng.uniform() - 1); };
+  for (std::size_t n = 0; n < s.bodies.size(); ++n) {
+    Vec3& x = s.bodies.x[n];
+    x = centre + (1 + strain) * (x - centre);
+    for (int k = 0; k < 3; ++k) x[k] += sym(kNoise * delta);
+    for (int k = 0; k < 3; ++k) s.bodies.v[n][k] = sym(kSpeed);
+  }
+
+  Config cfg;
+  for (const char* name :
+       {"collider", "bond_force", "hertz_law", "local_damper", integratorOf(kind)}) {
+    Params p(cfg, name);
+    s.addEngine(Registry::global().create(name, p));
+  }
+  s.setup();
+}
+
+std::size_t overlappingContacts(const Scene& s) {
+  const auto& c = s.contacts;
+  const auto& b = s.bodies;
+  std::size_t n = 0;
+  for (std::size_t p = 0; p < c.size(); ++p)
+    n += b.r[c.i[p]] + b.r[c.j[p]] > (b.x[c.j[p]] - b.x[c.i[p]]).norm();
+  return n;
+}
+
+struct Fixture {
+  Scene scene;
+  LatticeReport rep;
+  std::vector<Vec3> x, v;
+  std::vector<std::uint8_t> intact;
+  std::vector<std::int64_t> breakStep;
+  std::size_t overlapping = 0;
+
+  Fixture(int sites, Kind kind) {
+    buildScene(scene, rep, sites, kind);
+    x = scene.bodies.x, v = scene.bodies.v;
+    intact = scene.bonds.intact, breakStep = scene.bonds.breakStep;
+    overlapping = overlappingContacts(scene);
+  }
+  // Back to the state right after setup (bond flags included); the rupture log is emptied.
+  void restore() {
+    std::copy(x.begin(), x.end(), scene.bodies.x.begin());
+    std::copy(v.begin(), v.end(), scene.bodies.v.begin());
+    std::copy(intact.begin(), intact.end(), scene.bonds.intact.begin());
+    std::copy(breakStep.begin(), breakStep.end(), scene.bonds.breakStep.begin());
+    scene.ruptures.clear();
+  }
+  template <class T> T& engine() {
+    auto* e = scene.find<T>();
+    if (!e) throw std::runtime_error("engine missing");
+    return *e;
+  }
+};
+
+// Scenes are built once per (sites, kind) and kept: Google Benchmark calls a benchmark function
+// several times while it picks the iteration count.
+Fixture& fixture(int sites, Kind kind) {
+  static std::map<std::pair<int, Kind>, std::unique_ptr<Fixture>> cache;
+  auto& slot = cache[{sites, kind}];
+  if (!slot) slot = std::make_unique<Fixture>(sites, kind);
+  return *slot;
+}
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+void sizeCounters(benchmark::State& st, const Fixture& f, int threads) {
+  st.counters["particles"] = static_cast<double>(f.scene.bodies.size());
+  st.counters["bonds"] = static_cast<double>(f.scene.bonds.size());
+  st.counters["threads"] = threads;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Force engines alone, at the committed state.
+
+void BM_BondForce(benchmark::State& st) {
+  const int threads = static_cast<int>(st.range(1));
+  ThreadLimit limit(threads);
+  Fixture& fx = fixture(static_cast<int>(st.range(0)), Kind::Rk4);
+  fx.restore();
+  Scene& s = fx.scene;
+  auto& bond = fx.engine<BondForce>();
+  std::vector<Vec3> f(s.bodies.size(), Vec3::Zero());
+  const State state{s.bodies.x.data(), s.bodies.v.data(), s.time};
+  double total = 0;
+  for (auto _ : st) {
+    const auto t0 = Clock::now();
+    bond.addForces(s, state, f.data());
+    const auto t1 = Clock::now();
+    benchmark::ClobberMemory();
+    st.SetIterationTime(seconds(t0, t1));
+    total += seconds(t0, t1);
+  }
+  benchmark::DoNotOptimize(f.data());
+  const double iters = static_cast<double>(st.iterations());
+  sizeCounters(st, fx, threads);
+  st.counters["ns_per_bond"] = 1e9 * total / (iters * static_cast<double>(s.bonds.size()));
+  st.counters["ms_per_eval"] = 1e3 * total / iters;
+}
+
+void BM_HertzLaw(benchmark::State& st) {
+  const int threads = static_cast<int>(st.range(1));
+  ThreadLimit limit(threads);
+  Fixture& fx = fixture(static_cast<int>(st.range(0)), Kind::Rk4);
+  fx.restore();
+  Scene& s = fx.scene;
+  auto& hertz = fx.engine<HertzLaw>();
+  std::vector<Vec3> f(s.bodies.size(), Vec3::Zero());
+  const State state{s.bodies.x.data(), s.bodies.v.data(), s.time};
+  double total = 0;
+  for (auto _ : st) {
+    const auto t0 = Clock::now();
+    hertz.addForces(s, state, f.data());
+    const auto t1 = Clock::now();
+    benchmark::ClobberMemory();
+    st.SetIterationTime(seconds(t0, t1));
+    total += seconds(t0, t1);
+  }
+  benchmark::DoNotOptimize(f.data());
+  const double iters = static_cast<double>(st.iterations());
+  sizeCounters(st, fx, threads);
+  st.counters["candidates"] = static_cast<double>(s.contacts.size());
+  st.counters["overlapping"] = static_cast<double>(fx.overlapping);
+  st.counters["ns_per_candidate"] = 1e9 * total / (iters * static_cast<double>(s.contacts.size()));
+  st.counters["ns_per_contact"] = 1e9 * total / (iters * static_cast<double>(fx.overlapping));
+  st.counters["ms_per_eval"] = 1e3 * total / iters;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Full steps. The state is restored (untimed) before every timed step.
+
+void runSteps(benchmark::State& st, Kind kind) {
+  const int threads = static_cast<int>(st.range(1));
+  ThreadLimit limit(threads);
+  Fixture& fx = fixture(static_cast<int>(st.range(0)), kind);
+  Scene& s = fx.scene;
+  double total = 0, breaks = 0;
+  for (auto _ : st) {
+    fx.restore();
+    const auto t0 = Clock::now();
+    s.step();
+    const auto t1 = Clock::now();
+    st.SetIterationTime(seconds(t0, t1));
+    total += seconds(t0, t1);
+    breaks += static_cast<double>(s.ruptures.size());
+  }
+  fx.restore();
+  const double iters = static_cast<double>(st.iterations());
+  sizeCounters(st, fx, threads);
+  st.counters["ms_per_step"] = 1e3 * total / iters;
+  st.counters["ns_per_particle_step"] =
+      1e9 * total / (iters * static_cast<double>(s.bodies.size()));
+  st.counters["breaks_per_step"] = breaks / iters;
+  st.counters["broken_fraction"] = breaks / iters / static_cast<double>(s.bonds.size());
+  st.counters["candidates"] = static_cast<double>(s.contacts.size());
+  st.counters["overlapping"] = static_cast<double>(fx.overlapping);
+  st.counters["dt_s"] = s.dt;
+}
+
+void BM_Rk4Step(benchmark::State& st) {
+  runSteps(st, Kind::Rk4);
+}
+void BM_VerletStep(benchmark::State& st) {
+  runSteps(st, Kind::Verlet);
+}
+void BM_Rk4StepBreak(benchmark::State& st) {
+  runSteps(st, Kind::Break);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Memory: resident set growth from building the 49^3 RK4 scene and running a few steps.
+
+struct ProcMem {
+  double rssKiB = 0, hwmKiB = 0;
+};
+
+ProcMem procMem() {
+  std::ifstream in("/proc/self/status");
+  ProcMem m;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream l(line);
+    std::string key;
+    double kib = 0;
+    l >> key >> kib;
+    if (key == "VmRSS:") m.rssKiB = kib;
+    if (key == "VmHWM:") m.hwmKiB = kib;
+  }
+  return m;
+}
+
+// Resets VmHWM to the current RSS (Linux >= 4.0); false if the kernel refuses.
+bool resetPeak() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.flush();
+  return static_cast<bool>(out);
+}
+
+// Bytes of the items held (capacity = false) or of the allocation (capacity = true).
+bool gCapacity = false;
+template <class T> double bytes(const std::vector<T>& v) {
+  return static_cast<double>((gCapacity ? v.capacity() : v.size()) * sizeof(T));
+}
+
+// From the array sizes. Scene arrays are read directly; the engines' private arrays are counted
+// from their declarations in engines/*.hpp at size = number of items.
+struct Footprint {
+  double bodies = 0; // Bodies arrays
+  double bodyEngines =
+      0; // per-body engine arrays: Collider xAtBuild_, Rk4 xt_ vt_ dx_ dv_ f_, CSR starts
+  double bonds = 0;      // Bonds arrays
+  double bondEngine = 0; // BondForce lawOf_, bondForce_, byBody_.entry
+  double contacts = 0;   // Contacts pairs and gather entries, HertzLaw pairForce_
+  double total() const { return bodies + bodyEngines + bonds + bondEngine + contacts; }
+};
+
+Footprint footprint(const Scene& s) {
+  Footprint fp;
+  const Bodies& b = s.bodies;
+  const Bonds& bo = s.bonds;
+  const Contacts& c = s.contacts;
+  const double n = static_cast<double>(b.size()), nb = static_cast<double>(bo.size()),
+               nc = static_cast<double>(c.size()), v3 = sizeof(Vec3), u32 = sizeof(std::uint32_t);
+  fp.bodies = bytes(b.x) + bytes(b.v) + bytes(b.f) + bytes(b.x0) + bytes(b.m) + bytes(b.r) +
+              bytes(b.material) + bytes(b.blocked) + bytes(b.group) + bytes(b.id);
+  fp.bodyEngines = n * v3 + 5 * n * v3 + bytes(c.byBody.start) + (n + 1) * u32;
+  fp.bonds = bytes(bo.i) + bytes(bo.j) + bytes(bo.b0) + bytes(bo.intact) + bytes(bo.breakStep);
+  fp.bondEngine = nb * (u32 + v3 + 2 * u32);
+  fp.contacts = bytes(c.i) + bytes(c.j) + bytes(c.byBody.entry) + nc * v3;
+  return fp;
+}
+
+void BM_Memory(benchmark::State& st) {
+  const int sites = static_cast<int>(st.range(0));
+  for (auto _ : st) {
+    malloc_trim(0);
+    const bool peakReset = resetPeak();
+    const ProcMem before = procMem();
+    const auto t0 = Clock::now();
+    auto s = std::make_unique<Scene>();
+    LatticeReport rep;
+    buildScene(*s, rep, sites, Kind::Rk4);
+    const auto t1 = Clock::now();
+    constexpr int kSteps = 5;
+    for (int k = 0; k < kSteps; ++k) s->step();
+    const auto t2 = Clock::now();
+    const ProcMem after = procMem();
+    st.SetIterationTime(seconds(t0, t2));
+
+    const double n = static_cast<double>(s->bodies.size()),
+                 nb = static_cast<double>(s->bonds.size());
+    const double rss = (after.rssKiB - before.rssKiB) * 1024,
+                 peak = (after.hwmKiB - before.rssKiB) * 1024;
+    gCapacity = true;
+    const Footprint allocated = footprint(*s);
+    gCapacity = false;
+    const Footprint fp = footprint(*s);
+    st.counters["particles"] = n;
+    st.counters["bonds"] = nb;
+    st.counters["candidates"] = static_cast<double>(s->contacts.size());
+    st.counters["rss_MB"] = rss / 1e6;
+    st.counters["peak_MB"] = peakReset ? peak / 1e6 : -1;
+    st.counters["rss_bytes_per_particle"] = rss / n;
+    st.counters["rss_bytes_per_bond"] = rss / nb;
+    st.counters["peak_bytes_per_particle"] = peakReset ? peak / n : -1;
+    st.counters["theory_MB"] = fp.total() / 1e6;
+    st.counters["theory_bytes_per_particle"] = fp.total() / n;
+    st.counters["theory_bytes_per_bond"] = fp.total() / nb;
+    st.counters["allocated_MB"] =
+        allocated.total() / 1e6; // vector capacities (untouched pages are not resident)
+    st.counters["build_s"] = seconds(t0, t1);
+    st.counters["setup_and_build_ms_per_particle"] = 1e3 * seconds(t0, t1) / n;
+    const double nc = static_cast<double>(s->contacts.size());
+    char label[256];
+    std::snprintf(label, sizeof label,
+                  "theory: bodies %.0f + engines %.0f B/particle, bonds %.0f + bond_force %.0f "
+                  "B/bond, contacts+hertz %.0f B/candidate",
+                  fp.bodies / n, fp.bodyEngines / n, fp.bonds / nb, fp.bondEngine / nb,
+                  fp.contacts / nc);
+    st.SetLabel(label);
+  }
+}
+
+void sizesAndThreads(benchmark::internal::Benchmark* b) {
+  // Threads innermost, so the 1- and 2-thread runs of a size are adjacent in time (ratios).
+  b->ArgNames({"sites", "threads"})->Args({23, 1})->Args({23, 2})->Args({49, 1})->Args({49, 2});
+  // Three repetitions with median and min: the machine may be shared, the median resists a
+  // slow repetition and the min approximates the uncontended speed.
+  b->UseManualTime()->Repetitions(3)->ComputeStatistics(
+      "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
+}
+
+} // namespace
+
+// Registration order is run order: memory first, in a fresh process (no cached scenes yet).
+BENCHMARK(BM_Memory)
+    ->ArgName("sites")
+    ->Arg(49)
+    ->Iterations(1)
+    ->Repetitions(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BondForce)->Apply(sizesAndThreads)->Unit(benchmark::kMicrosecond)->MinTime(0.3);
+BENCHMARK(BM_HertzLaw)->Apply(sizesAndThreads)->Unit(benchmark::kMicrosecond)->MinTime(0.3);
+BENCHMARK(BM_Rk4Step)->Apply(sizesAndThreads)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+BENCHMARK(BM_VerletStep)->Apply(sizesAndThreads)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+BENCHMARK(BM_Rk4StepBreak)->Apply(sizesAndThreads)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,83 @@
+#include "engines/IndenterLoad.hpp"
+#include "core/Error.hpp"
+#include "core/Json.hpp"
+#include "core/Scene.hpp"
+#include <algorithm>
+#include <cmath>
+
+namespace spall {
+
+Index uniqueIndenter(const Scene& s, const std::string& engine) {
+  Index found = -1;
+  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
+    if (s.bodies.group[k] != BodyGroup::Indenter) continue;
+    if (found >= 0)
+      throw ConfigError(engine + ": the scene has several bodies of group indenter; keep one");
+    found = static_cast<Index>(k);
+  }
+  if (found < 0)
+    throw ConfigError(engine + ": the scene has no body of group indenter (add a [sphere.NAME] "
+                               "with group = indenter)");
+  return found;
+}
+
+double LoadSchedule::load(double t) const {
+  if (t <= 0) return 0;
+  const double step = ramp + hold;
+  // Level k of n as p_max * (k / n), so the top level is p_max exactly (k / n == 1).
+  auto level = [&](int k, int n) { return pMax * (static_cast<double>(k) / n); };
+  // Clamped, so that rounding never lifts a ramp above p_max: the analysis finds the hold at
+  // p_max by equality.
+  auto ramped = [&](double from, double to, double into) {
+    if (into >= ramp) return to;
+    return std::clamp(from + (to - from) * (into / ramp), std::min(from, to), std::max(from, to));
+  };
+  const double tu = unloadStart();
+  if (t < tu) {
+    const int k = std::min(static_cast<int>(t / step), increments - 1);
+    return ramped(level(k, increments), level(k + 1, increments), t - k * step);
+  }
+  if (t >= endTime()) return 0;
+  const int j = std::min(static_cast<int>((t - tu) / step), unloadIncrements - 1);
+  return ramped(level(unloadIncrements - j, unloadIncrements),
+                level(unloadIncrements - j - 1, unloadIncrements), t - tu - j * step);
+}
+
+// Defaults: the thesis's 5 mN (Fig. 6.4); the durations come from the convergence check recorded
+// in scenes/nanoindentation.ini (doubling them changes E_s and H by less than 5 %).
+IndenterLoad::IndenterLoad(Params& p) {
+  schedule_.pMax = p.real("p_max", 5e-3, Range::positive(), "maximum load P_max [N]");
+  schedule_.increments = static_cast<int>(
+      p.integer("increments", 5, Range::closed(1, 1e6), "loading increments to p_max"));
+  schedule_.ramp = p.real("ramp_time", 2e-9, Range::positive(),
+                          "linear ramp of each increment [s] (MODEL §9: several indenter periods)");
+  schedule_.hold = p.real("hold_time", 2e-9, Range::nonNegative(), "hold after each increment [s]");
+  schedule_.maxHold =
+      p.real("max_hold_time", 4e-9, Range::nonNegative(), "hold at p_max before unloading [s]");
+  schedule_.unloadIncrements = static_cast<int>(
+      p.integer("unload_increments", 5, Range::closed(1, 1e6), "unloading increments to zero"));
+  const Vec3 d = p.vec3("direction", Vec3(0, 0, -1), "direction of the load (into the sample)");
+  if (!(d.norm() > 0)) p.fail("direction", "must not be the zero vector");
+  dir_ = d.normalized();
+}
+
+void IndenterLoad::setup(Scene& s) {
+  indenter_ = uniqueIndenter(s, label());
+}
+
+void IndenterLoad::addForces(const Scene& s, const State& st, Vec3* f) {
+  const Vec3 force = schedule_.load(st.t) * dir_;
+  f[indenter_] += force;
+  // A blocked component ignores forces, so the load does no work along it.
+  lastPower_ = 0;
+  for (int k = 0; k < 3; ++k)
+    if (!(s.bodies.blocked[indenter_] & (1u << k))) lastPower_ += force[k] * st.v[indenter_][k];
+}
+
+void IndenterLoad::reportSummary(const Scene&, std::map<std::string, std::string>& out) const {
+  out["load_p_max_N"] = json::number(schedule_.pMax);
+  out["load_schedule_end_s"] = json::number(endTime());
+  out["load_external_work_J"] = json::number(work_);
+}
+
+} // namespace spall

@@ -1,0 +1,57 @@
+#pragma once
+// Force-controlled indentation load, MODEL.md §9 (thesis 5.1, 5.3): the applied force P(t) on the
+// indenter follows the nanoindentation schedule
+//   load in `increments` equal steps to p_max, each ramped linearly over ramp_time then held for
+//   hold_time; the hold at p_max lasts max_hold_time instead; unload in `unload_increments` equal
+//   steps with the same ramp and hold, ending with a hold at zero.
+// The force P(t) * direction acts on the unique body of group "indenter". The work it does,
+// integral of F.v over the free components, is integrated with the integrator's evaluation weights
+// and reported as EnergyLedger::externalWork["external"].
+#include "core/Config.hpp"
+#include "core/Engine.hpp"
+
+namespace spall {
+
+// The unique body of group indenter; ConfigError naming `engine` if there is none or several.
+Index uniqueIndenter(const Scene& s, const std::string& engine);
+
+struct LoadSchedule {
+  double pMax = 0;          // [N]
+  int increments = 1;       // loading steps
+  int unloadIncrements = 1; // unloading steps
+  double ramp = 0;          // [s] per step, > 0
+  double hold = 0;          // [s] after every step except the last loading one
+  double maxHold = 0;       // [s] at p_max
+
+  double load(double t) const; // [N]; exactly p_max during the hold at p_max
+  double unloadStart() const { return increments * ramp + (increments - 1) * hold + maxHold; }
+  double endTime() const { return unloadStart() + unloadIncrements * (ramp + hold); }
+};
+
+class IndenterLoad : public ForceEngine {
+public:
+  explicit IndenterLoad(Params& p);
+  void setup(Scene& s) override;
+  void addForces(const Scene& s, const State& st, Vec3* f) override;
+  void acceptEvaluation(double weightSeconds) override { work_ += weightSeconds * lastPower_; }
+  void reportEnergy(const Scene&, EnergyLedger& l) const override {
+    l.externalWork["external"] += work_;
+  }
+  void reportSummary(const Scene&, std::map<std::string, std::string>& out) const override;
+
+  double load(double t) const { return schedule_.load(t); }
+  double endTime() const { return schedule_.endTime(); }
+  bool unloading(double t) const { return t > schedule_.unloadStart(); }
+  const LoadSchedule& schedule() const { return schedule_; }
+  const Vec3& direction() const { return dir_; } // unit, into the sample
+  Index indenter() const { return indenter_; }
+
+private:
+  LoadSchedule schedule_;
+  Vec3 dir_;
+  Index indenter_ = -1;
+  double lastPower_ = 0; // F.v of the last evaluation [W]
+  double work_ = 0;      // [J]
+};
+
+} // namespace spall

@@ -1,0 +1,12 @@
+# Nanoindentation tests (MODEL.md §9-10). include() this after find_package(Catch2 2) and
+# include(Catch), in a project with the spall (engines/indentation.cmake), spall_analysis and
+# spall-nanoindent targets.
+add_executable(test_indentation ${CMAKE_CURRENT_LIST_DIR}/test_indentation.cpp)
+target_link_libraries(test_indentation PRIVATE spall spall_analysis Catch2::Catch2WithMain)
+catch_discover_tests(test_indentation)
+# The scene executable end to end: its smoke preset must print the Oliver-Pharr E and H.
+add_test(NAME nanoindent_smoke
+         COMMAND spall-nanoindent --preset smoke --no-progress
+                 --set run.output=${CMAKE_CURRENT_BINARY_DIR}/nanoindent_smoke)
+set_tests_properties(nanoindent_smoke PROPERTIES
+                     PASS_REGULAR_EXPRESSION "E_s = [0-9.e+]+ GPa +H = [0-9.e+]+ GPa" TIMEOUT 120)
