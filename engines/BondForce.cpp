@@ -12,12 +12,6 @@ namespace spall {
 
 using std::numbers::pi;
 
-double BondLaw::force(double u) const {
-  if (u < 0) return k0 * u;                                 // linear compression branch (MODEL §3)
-  if (u <= delta) return aSigma * std::sin(pi * u / delta); // eq. 4.14
-  return 0;                                                 // past rupture: never repulsive
-}
-
 double BondLaw::energy(double u) const {
   if (u < 0) return 0.5 * k0 * u * u;
   if (u <= delta) return aSigma * delta / pi * (1 - std::cos(pi * u / delta));
@@ -66,17 +60,21 @@ void BondForce::setup(Scene& s) {
 }
 
 void BondForce::addForces(const Scene& s, const State& st, Vec3* f) {
-  const Bonds& b = s.bonds;
+  // Raw pointers: the compiler cannot prove that stores to bondForce_ leave the arrays alone.
+  const Index *bi = s.bonds.i.data(), *bj = s.bonds.j.data();
+  const double* b0 = s.bonds.b0.data();
+  const std::uint8_t* intact = s.bonds.intact.data();
+  const std::uint32_t* lawOf = lawOf_.data();
+  const BondLaw* laws = laws_.data();
+  const Vec3* x = st.x;
+  Vec3* out = bondForce_.data();
   parallelFor(
-      b.size(),
-      [&](std::size_t k) {
-        if (!b.intact[k]) {
-          bondForce_[k].setZero();
-          return;
-        }
-        const Vec3 d = st.x[b.j[k]] - st.x[b.i[k]];
+      s.bonds.size(),
+      [=](std::size_t k) {
+        const Vec3 d = x[bj[k]] - x[bi[k]];
         const double len = d.norm();
-        bondForce_[k] = (law(k).force(len - b.b0[k]) / len) * d; // eq. 4.7: u = |xj - xi| - b0
+        const double fm = laws[lawOf[k]].force(len - b0[k]); // eq. 4.7: u = |xj - xi| - b0
+        out[k] = (intact[k] ? fm / len : 0.0) * d;
       },
       4096);
   // Fixed-order gather per body: independent of the thread count.

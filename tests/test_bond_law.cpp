@@ -51,6 +51,17 @@ TEST_CASE("bond constants follow eqs. 4.11 and 4.12 with the atomic bond length"
   CHECK(law.ruptureEnergy() / (std::pow(116e-9, 2) * m.gamma) == Approx(1).epsilon(1e-12));
 }
 
+TEST_CASE("the bond law's inlined sine matches std::sin on [0, pi]") {
+  double worst = 0;
+  for (int k = 0; k <= 100000; ++k) {
+    const double x = pi * k / 100000;
+    worst = std::max(worst, std::abs(sinZeroToPi(x) - std::sin(x)));
+  }
+  INFO("max abs difference " << worst);
+  CHECK(worst < 4e-16);
+  CHECK(sinZeroToPi(0) == 0.0);
+}
+
 TEST_CASE("bond force at u = delta/2 is A_B sigma*, zero past delta and after rupture") {
   auto s = pair(0, 1e-15);
   const auto* bf = s->find<BondForce>();
