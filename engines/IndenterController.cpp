@@ -42,6 +42,7 @@ void IndenterController::setup(Scene& s) {
     throw ConfigError(label() + " measures the contact force: add hertz_law to engines.list");
   load_ = s.find<IndenterLoad>();
   Bodies& b = s.bodies;
+  x0_ = b.x0[ind_];
   if (mode_ == Mode::Force) {
     if (!load_)
       throw ConfigError(label() + ": mode = force needs indenter_load in engines.list (or use "
@@ -55,7 +56,6 @@ void IndenterController::setup(Scene& s) {
     b.blocked[ind_] |= static_cast<std::uint8_t>(1u << axis_);
     prescribeVelocity(s);
   }
-  x0_ = b.x0[ind_];
   for (int k = 0; k < 3; ++k)
     lateral_ |= !(b.blocked[ind_] & (1u << k)) && std::abs(dir_[k]) < 1 - 1e-12;
   std::vector<std::string> cols{"time",  "load",         "reaction",

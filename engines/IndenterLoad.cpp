@@ -43,19 +43,26 @@ double LoadSchedule::load(double t) const {
                 level(unloadIncrements - j - 1, unloadIncrements), t - tu - j * step);
 }
 
-// Defaults: the thesis's 5 mN (Fig. 6.4); the durations come from the convergence check recorded
-// in scenes/nanoindentation.ini (doubling them changes E_s and H by less than 5 %).
+// Defaults: 2 mN, inside the thesis's 1-5 mN (Fig. 6.9) and elastic (no bond breaks) for the
+// default block, and a schedule chosen by the convergence check recorded in
+// scenes/presets/nanoindentation_default.ini: with all durations doubled, E_s and H change by
+// less than 2 %. MODEL §9: the indenter oscillates on its contact stiffness with a period of
+// about 1.7 ns at 2 mN, and local damping removes about 60 % of the amplitude per half period,
+// so each ramp is about one period and each hold about 1.5 periods.
 IndenterLoad::IndenterLoad(Params& p) {
-  schedule_.pMax = p.real("p_max", 5e-3, Range::positive(), "maximum load P_max [N]");
+  schedule_.pMax = p.real("p_max", 2e-3, Range::positive(), "maximum load P_max [N]");
   schedule_.increments = static_cast<int>(
-      p.integer("increments", 5, Range::closed(1, 1e6), "loading increments to p_max"));
-  schedule_.ramp = p.real("ramp_time", 2e-9, Range::positive(),
-                          "linear ramp of each increment [s] (MODEL §9: several indenter periods)");
-  schedule_.hold = p.real("hold_time", 2e-9, Range::nonNegative(), "hold after each increment [s]");
+      p.integer("increments", 4, Range::closed(1, 1e6), "loading increments to p_max"));
+  schedule_.ramp = p.real("ramp_time", 1.6e-9, Range::positive(),
+                          "linear ramp of each increment [s] (MODEL §9: about an indenter period)");
+  schedule_.hold =
+      p.real("hold_time", 2.4e-9, Range::nonNegative(), "hold after each increment [s]");
   schedule_.maxHold =
       p.real("max_hold_time", 4e-9, Range::nonNegative(), "hold at p_max before unloading [s]");
   schedule_.unloadIncrements = static_cast<int>(
-      p.integer("unload_increments", 5, Range::closed(1, 1e6), "unloading increments to zero"));
+      p.integer("unload_increments", 8, Range::closed(1, 1e6),
+                "unloading increments to zero (small steps excite little oscillation in the "
+                "stiffness fit window)"));
   const Vec3 d = p.vec3("direction", Vec3(0, 0, -1), "direction of the load (into the sample)");
   if (!(d.norm() > 0)) p.fail("direction", "must not be the zero vector");
   dir_ = d.normalized();

@@ -13,6 +13,7 @@ LocalDamper::LocalDamper(Params& p)
 
 void LocalDamper::addForces(const Scene& s, const State& st, Vec3* f) {
   const auto& group = s.bodies.group;
+  const auto& blocked = s.bodies.blocked;
   auto sign = [](double v) { return (v > 0) - (v < 0); };
   // Deterministic reduce: fixed splitting, so the power sum does not depend on the thread count.
   lastPower_ = tbb::parallel_deterministic_reduce(
@@ -21,7 +22,9 @@ void LocalDamper::addForces(const Scene& s, const State& st, Vec3* f) {
         for (std::size_t n = r.begin(); n != r.end(); ++n) {
           if (!damps_[static_cast<int>(group[n])]) continue;
           Vec3 fd;
-          for (int k = 0; k < 3; ++k) fd[k] = -alpha_ * sign(st.v[n][k]) * std::abs(f[n][k]);
+          // A blocked component has a prescribed velocity: no damping force, no fictitious power.
+          for (int k = 0; k < 3; ++k)
+            fd[k] = (blocked[n] >> k & 1u) ? 0.0 : -alpha_ * sign(st.v[n][k]) * std::abs(f[n][k]);
           f[n] += fd;
           power += fd.dot(st.v[n]);
         }

@@ -247,6 +247,7 @@ TEST_CASE("depth control follows the prescribed h(t) and measures the reaction",
     if (!held) CHECK(r.h == Approx(want).margin(1e-15));
     CHECK(r.P == r.reaction);
   }
+  CHECK(ctrl->maxDepth() <= 4e-9 + 1e-15);
   // At full depth (2 ns in, then a 1 ns hold) the sample pushes back.
   CHECK(depthAt(rows, 2.5e-9) == Approx(4e-9).margin(1e-15));
   for (const auto& r : rows)
