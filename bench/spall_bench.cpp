@@ -162,57 +162,46 @@ void sizeCounters(benchmark::State& st, const Fixture& f, int threads) {
 // ---------------------------------------------------------------------------------------------
 // Force engines alone, at the committed state.
 
-void BM_BondForce(benchmark::State& st) {
+// Times one force engine's addForces at the committed state; returns the seconds per evaluation.
+template <class E> double timeForceEngine(benchmark::State& st, Fixture*& fxOut) {
   const int threads = static_cast<int>(st.range(1));
   ThreadLimit limit(threads);
   Fixture& fx = fixture(static_cast<int>(st.range(0)), Kind::Rk4);
   fx.restore();
   Scene& s = fx.scene;
-  auto& bond = fx.engine<BondForce>();
+  auto& engine = fx.engine<E>();
   std::vector<Vec3> f(s.bodies.size(), Vec3::Zero());
   const State state{s.bodies.x.data(), s.bodies.v.data(), s.time};
   double total = 0;
   for (auto _ : st) {
     const auto t0 = Clock::now();
-    bond.addForces(s, state, f.data());
+    engine.addForces(s, state, f.data());
     const auto t1 = Clock::now();
     benchmark::ClobberMemory();
     st.SetIterationTime(seconds(t0, t1));
     total += seconds(t0, t1);
   }
   benchmark::DoNotOptimize(f.data());
-  const double iters = static_cast<double>(st.iterations());
   sizeCounters(st, fx, threads);
-  st.counters["ns_per_bond"] = 1e9 * total / (iters * static_cast<double>(s.bonds.size()));
-  st.counters["ms_per_eval"] = 1e3 * total / iters;
+  fxOut = &fx;
+  const double perEval = total / static_cast<double>(st.iterations());
+  st.counters["ms_per_eval"] = 1e3 * perEval;
+  return perEval;
+}
+
+void BM_BondForce(benchmark::State& st) {
+  Fixture* fx = nullptr;
+  const double t = timeForceEngine<BondForce>(st, fx);
+  st.counters["ns_per_bond"] = 1e9 * t / static_cast<double>(fx->scene.bonds.size());
 }
 
 void BM_HertzLaw(benchmark::State& st) {
-  const int threads = static_cast<int>(st.range(1));
-  ThreadLimit limit(threads);
-  Fixture& fx = fixture(static_cast<int>(st.range(0)), Kind::Rk4);
-  fx.restore();
-  Scene& s = fx.scene;
-  auto& hertz = fx.engine<HertzLaw>();
-  std::vector<Vec3> f(s.bodies.size(), Vec3::Zero());
-  const State state{s.bodies.x.data(), s.bodies.v.data(), s.time};
-  double total = 0;
-  for (auto _ : st) {
-    const auto t0 = Clock::now();
-    hertz.addForces(s, state, f.data());
-    const auto t1 = Clock::now();
-    benchmark::ClobberMemory();
-    st.SetIterationTime(seconds(t0, t1));
-    total += seconds(t0, t1);
-  }
-  benchmark::DoNotOptimize(f.data());
-  const double iters = static_cast<double>(st.iterations());
-  sizeCounters(st, fx, threads);
-  st.counters["candidates"] = static_cast<double>(s.contacts.size());
-  st.counters["overlapping"] = static_cast<double>(fx.overlapping);
-  st.counters["ns_per_candidate"] = 1e9 * total / (iters * static_cast<double>(s.contacts.size()));
-  st.counters["ns_per_contact"] = 1e9 * total / (iters * static_cast<double>(fx.overlapping));
-  st.counters["ms_per_eval"] = 1e3 * total / iters;
+  Fixture* fx = nullptr;
+  const double t = timeForceEngine<HertzLaw>(st, fx);
+  st.counters["candidates"] = static_cast<double>(fx->scene.contacts.size());
+  st.counters["overlapping"] = static_cast<double>(fx->overlapping);
+  st.counters["ns_per_candidate"] = 1e9 * t / static_cast<double>(fx->scene.contacts.size());
+  st.counters["ns_per_contact"] = 1e9 * t / static_cast<double>(fx->overlapping);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -5,14 +5,25 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <unistd.h>
 
 namespace spall::test {
 
-inline std::string tempDir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("spall_test_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
+// A fresh directory per call under one per-process root (so ctest -j runs never share one),
+// removed when the test binary exits.
+inline std::filesystem::path freshDir(const std::string& name) {
+  namespace fs = std::filesystem;
+  static const struct Root {
+    fs::path path = fs::temp_directory_path() / ("spall_test_" + std::to_string(::getpid()));
+    ~Root() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  } root;
+  const auto d = root.path / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
 }
 
 // Materials, bodies and engines from `ini`; set up unless `setup` is false.
@@ -20,7 +31,7 @@ inline std::unique_ptr<Scene> sceneFromIni(const std::string& ini, bool setup = 
                                            std::uint64_t seed = 1) {
   Config c = Config::fromString(ini, "test");
   auto s = std::make_unique<Scene>();
-  s->outputDir = tempDir("scene");
+  s->outputDir = freshDir("scene").string();
   readMaterials(c, *s);
   buildBodies(c, *s, seed);
   buildEngines(c, *s, Registry::global());

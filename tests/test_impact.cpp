@@ -183,7 +183,8 @@ struct Balance {
 // (HertzLaw::contactForceOn, what impact.csv records) with the trapezoid rule.
 Balance balance(const std::string& integrator) {
   auto s = test::sceneFromIni(impactScene(integrator), false);
-  s->outputDir = test::tempDir("impact_" + integrator); // impact.csv; own dir for ctest -j
+  s->outputDir =
+      test::freshDir("impact_" + integrator).string(); // impact.csv; own dir for ctest -j
   s->setup();
   const auto* hertz = s->find<HertzLaw>();
   const auto* rec = s->find<ImpactRecorder>();

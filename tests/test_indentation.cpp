@@ -1,6 +1,7 @@
 // Nanoindentation (MODEL.md §9-10): the load schedule, the indenter placement, an end-to-end
 // force-controlled indentation analysed with Oliver-Pharr, contact loss and depth control.
 #include "OliverPharr.hpp"
+#include "TestScene.hpp"
 #include "core/Config.hpp"
 #include "core/Microstructure.hpp"
 #include "core/Placement.hpp"
@@ -18,20 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh directory per test under one per-process root, removed when the test binary exits.
-fs::path freshDir(const std::string& name) {
-  static const struct Root {
-    fs::path path = fs::temp_directory_path() / ("spall_test_indent_" + std::to_string(::getpid()));
-    ~Root() {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  } root;
-  const auto d = root.path / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using test::freshDir;
 
 // A tiny porous block (7 x 7 x 5 sites of R = 58 nm) under the sapphire sphere of MODEL §9,
 // centred over the middle column; `extra` adds or overrides sections.

@@ -1,4 +1,5 @@
 // VtkRecorder: frames, .pvd collections and array contents, read back with VtkReader.
+#include "TestScene.hpp"
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
@@ -15,20 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh directory per test under one per-process root, removed when the test binary exits.
-fs::path freshDir(const std::string& name) {
-  static const struct Root {
-    fs::path path = fs::temp_directory_path() / ("spall_test_vtk_" + std::to_string(::getpid()));
-    ~Root() {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  } root;
-  const auto d = root.path / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using test::freshDir;
 
 // 2x2x2 cube of unit spacing. Ids descend with the array index so the writer has to sort.
 // Bonds (0,1) [broken at step 3], (0,2), (1,3), (1,5), (2,3): body 0 has damage 1/2, body 1 has
