@@ -130,17 +130,24 @@ BuildReport buildBodies(Config& c, Scene& s, std::uint64_t seed) {
   return rep;
 }
 
+std::vector<EngineEntry> engineList(Config& c) {
+  std::vector<EngineEntry> out;
+  for (const auto& item : c.words("engines.list", "", "ordered engine list: type or type:label")) {
+    const auto colon = item.find(':');
+    const std::string type = item.substr(0, colon);
+    out.push_back({type, colon == std::string::npos ? type : item.substr(colon + 1)});
+  }
+  return out;
+}
+
 void buildEngines(Config& c, Scene& s, const Registry& r) {
-  const auto list = c.words("engines.list", "", "ordered engine list: type or type:label");
+  const auto list = engineList(c);
   if (list.empty())
     throw ConfigError(
         "engines.list is empty: list the engines to run (see spall-run --list-engines)");
-  for (const auto& item : list) {
-    const auto colon = item.find(':');
-    const std::string type = item.substr(0, colon);
-    const std::string label = colon == std::string::npos ? type : item.substr(colon + 1);
-    Params p(c, label);
-    s.addEngine(r.create(type, p));
+  for (const auto& e : list) {
+    Params p(c, e.label);
+    s.addEngine(r.create(e.type, p));
   }
 }
 

@@ -24,6 +24,11 @@ struct BuildReport {
 void readMaterials(Config& c, Scene& s);
 // Bodies and bonds from the generator sections (materials must be read first).
 BuildReport buildBodies(Config& c, Scene& s, std::uint64_t seed);
+struct EngineEntry {
+  std::string type, label; // label names the parameter section (= type unless "type:label")
+};
+// The entries of engines.list, in order.
+std::vector<EngineEntry> engineList(Config& c);
 // Creates the engines of engines.list ("type" or "type:label"; parameters in section label).
 void buildEngines(Config& c, Scene& s, const Registry& r);
 

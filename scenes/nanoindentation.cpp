@@ -8,6 +8,7 @@
 #include "OliverPharr.hpp"
 #include "core/Json.hpp"
 #include "core/Scene.hpp"
+#include "core/SceneFile.hpp"
 #include "engines/IndenterController.hpp"
 #include "engines/IndenterLoad.hpp"
 #include "scenes/CommandLine.hpp"
@@ -30,12 +31,9 @@ const char* kUsage =
 // configuration (one source of truth for the defaults). nullopt without a controller.
 std::optional<double> scheduleEnd(Config cfg) {
   std::string controller, load;
-  for (const auto& item : cfg.words("engines.list", "", "")) {
-    const auto colon = item.find(':');
-    const std::string type = item.substr(0, colon);
-    const std::string label = colon == std::string::npos ? type : item.substr(colon + 1);
-    if (type == "indenter_controller") controller = label;
-    if (type == "indenter_load") load = label;
+  for (const auto& e : engineList(cfg)) {
+    if (e.type == "indenter_controller") controller = e.label;
+    if (e.type == "indenter_load") load = e.label;
   }
   if (controller.empty()) return std::nullopt;
   Params pc(cfg, controller);
