@@ -1,0 +1,1077 @@
+#!/usr/bin/python3
+"""Validation of the nanoindentation model against the thesis (chapter 6) and continuum theory.
+
+usage: /usr/bin/python3 tools/validate.py [--quick] [--jobs 2] [--reuse] [--no-build]
+
+Builds spall-nanoindent and spall-analyze (build/release), runs every case of the validation
+(each in its own directory under out/validation/, `--threads 1`, --jobs runs at a time), then
+writes docs/validation.md and its figures and tables under docs/validation/.
+
+--quick   tiny domain and short schedule, for debugging the pipeline; writes to
+          out/validation_quick/ (report included) and leaves docs/ alone.
+--reuse   do not rerun a case whose summary.json already exists (regenerate the report only).
+
+Every parameter a case relies on is passed explicitly with --set (the scene's defaults may
+change); results are read from each run's summary.json and ph.csv.
+"""
+import argparse
+import concurrent.futures as cf
+import csv
+import datetime
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BUILD = os.path.join(ROOT, "build", "release")
+NANO = os.path.join(BUILD, "scenes", "spall-nanoindent")
+ANALYZE = os.path.join(BUILD, "tools", "analysis", "spall-analyze")
+
+# ---------------------------------------------------------------- model constants (MODEL.md)
+A_LAT = 116e-9          # lattice spacing a = 2R [m]
+R_P = 58e-9             # particle radius [m]
+E_YSZ, NU_YSZ = 200e9, 0.25
+E_SAP, NU_SAP = 345e9, 0.29
+R_IND = 500e-9
+LAMBDA_ATOMIC = 0.52e-9
+GAMMA = 1.4
+
+# ---------------------------------------------------------------- sizes and schedules
+# Full validation: lattice sites (nx = ny, nz) and the base load schedule (the scene's current
+# defaults, passed explicitly). SCHEDULE_FACTOR scales all durations.
+# 13 x 13 x 8 sites and half the scene's current default schedule: sized so that the 17 runs
+# take about 25 min on 2 cores (the default 21 x 21 x 12 block costs 6.2 ms per step single-
+# threaded, 13 x 13 x 8 costs 1.3 ms; dt = 0.19 ps). Case 5's x2 run is the scene's default
+# schedule (2 ns ramps and holds, 4 ns at P_max, 42 ns in all).
+FULL = dict(nxy=13, nz=8, ramp=1e-9, hold=1e-9, max_hold=2e-9, increments=5, unload=5,
+            out="out/validation", docs="docs")
+QUICK = dict(nxy=7, nz=5, ramp=0.5e-9, hold=0.5e-9, max_hold=1e-9, increments=3, unload=3,
+             out="out/validation_quick", docs="out/validation_quick/docs")
+
+THESIS_TABLE = [  # thesis Table 6.1: reference, E (GPa), H (GPa)
+    ("This Study (thesis DEM)", "62 - 100", "4.1 - 11.4"),
+    ("Ghasemi (2013) [15]", "106", "5.87"),
+    ("Leigh (1997) [25]", "33 - 106", "2.69 - 6.34"),
+    ("Rico (2009) [39]", "93", "7.1"),
+    ("Shang (2013) [41]", "104.13 - 149.63", "3.97 - 10.39"),
+    ("Singh (1997) [42]", "13.4 - 68.4", "1.8 - 6.1"),
+    ("Thompson (2001) [47]", "144.5", "8.7"),
+    ("Wellman (2004) [51]", "157", "6.2"),
+    ("Zotov (2009) [53]", "126", "6.2"),
+]
+
+
+def case_params(cfg, name, p_max, porosity, seed=1, lam="atomic", factor=1.0):
+    """Every --set of one run: domain, microstructure, load schedule, analysis."""
+    n, nz = cfg["nxy"], cfg["nz"]
+    L, Lz = n * A_LAT, nz * A_LAT
+    s = {
+        "run.output": os.path.join(cfg["out"], name),
+        "run.seed": seed,
+        "lattice.size": f"{L:.6g} {L:.6g} {Lz:.6g}",
+        "lattice.radius": R_P,
+        "lattice.count": 0,
+        "lattice.porosity": porosity,
+        "lattice.seed": seed,
+        "sphere.indenter.radius": R_IND,
+        "sphere.indenter.position": f"{L / 2:.6g} {L / 2:.6g} {Lz + 2 * R_IND:.6g}",
+        "sphere.indenter.touch": "true",
+        "sphere.indenter.blocked": "x y",
+        "engines.list": "boundary_conditions collider bond_force hertz_law indenter_load "
+                        "local_damper rk4 indenter_controller rupture_log energy_tracker vtk_recorder",
+        "vtk_recorder.interval": 1000000000,  # one frame at step 0 only
+        "energy_tracker.interval": 1000,
+        "boundary_conditions.fix": "sides bottom",
+        "bond_force.lambda": lam,
+        "local_damper.alpha": 0.7,
+        "indenter_load.p_max": p_max,
+        "indenter_load.increments": cfg["increments"],
+        "indenter_load.unload_increments": cfg["unload"],
+        "indenter_load.ramp_time": cfg["ramp"] * factor,
+        "indenter_load.hold_time": cfg["hold"] * factor,
+        "indenter_load.max_hold_time": cfg["max_hold"] * factor,
+        "indenter_controller.mode": "force",
+        "indenter_controller.interval": 50,
+        "indenter_controller.after_contact_loss": "stop",
+        "analysis.fit_fraction": 0.7,
+        "analysis.theta": 0.75,
+        "analysis.area": "exact",
+    }
+    return s
+
+
+def schedule_end(cfg, factor=1.0):
+    r, h, m = cfg["ramp"] * factor, cfg["hold"] * factor, cfg["max_hold"] * factor
+    n, u = cfg["increments"], cfg["unload"]
+    return n * r + (n - 1) * h + m + u * (r + h)
+
+
+def define_cases(cfg):
+    """name -> (params, group tags, relative cost). Shared runs appear once."""
+    c = {}
+
+    def add(name, cost=1.0, **kw):
+        c[name] = dict(params=case_params(cfg, name, **kw), cost=cost, kw=kw)
+
+    # 1: dense block, small load (elastic)
+    add("elastic_dense_0.3mN", cost=1.3, p_max=0.3e-3, porosity=0.0)
+    # 2: 1, 3, 5 mN on one microstructure with 10 % porosity (thesis Fig. 6.9)
+    for p in (1, 3, 5):
+        add(f"load_{p}mN_p10", p_max=p * 1e-3, porosity=0.10)
+    # 3: porosity series at 3 mN, seed 1 (nested microstructures); 10 % shared with case 2
+    for por in (5, 15, 20, 25, 30):
+        add(f"porosity_{por}_3mN", p_max=3e-3, porosity=por / 100)
+    # 4: seeds at 5 mN, 15 % (thesis Figs. 6.6-6.8); seed 1 also the lambda = atomic run of 7
+    for seed in (1, 2, 3, 4):
+        add(f"seed_{seed}_5mN_p15", p_max=5e-3, porosity=0.15, seed=seed)
+    # 5: schedule durations at 3 mN, 15 % (factor 1 is porosity_15_3mN)
+    for f in (0.25, 0.5, 2.0):
+        add(f"schedule_x{f:g}_3mN_p15", cost=f, p_max=3e-3, porosity=0.15, factor=f)
+    # 7: lambda = pair distance, same case as seed_1_5mN_p15
+    add("lambda_pair_5mN_p15", p_max=5e-3, porosity=0.15, lam="pair_distance")
+    # pair-distance bonds are ~200 times softer, so dt is ~17 times longer and these runs are
+    # cheap: a porosity series at 3 mN and longer schedules at 5 mN
+    for por in (5, 15, 30):
+        add(f"lambda_pair_3mN_p{por}", cost=0.05, p_max=3e-3, porosity=por / 100,
+            lam="pair_distance")
+    for f in (2.0, 4.0):
+        add(f"lambda_pair_5mN_p15_x{f:g}", cost=0.05 * f, p_max=5e-3, porosity=0.15,
+            lam="pair_distance", factor=f)
+    return c
+
+
+# ---------------------------------------------------------------- running
+def build():
+    subprocess.run(["cmake", "-S", ROOT, "-B", BUILD, "-DCMAKE_BUILD_TYPE=Release"], check=True,
+                   stdout=subprocess.DEVNULL)
+    subprocess.run(["cmake", "--build", BUILD, "-j2", "--target", "spall-nanoindent",
+                    "spall-analyze"], check=True, stdout=subprocess.DEVNULL)
+
+
+def run_one(name, case, reuse):
+    out = os.path.join(ROOT, case["params"]["run.output"])
+    summary = os.path.join(out, "summary.json")
+    if reuse and os.path.exists(summary):
+        return name, None
+    if os.path.isdir(out):
+        shutil.rmtree(out)
+    os.makedirs(out, exist_ok=True)
+    cmd = [NANO, "--threads", "1", "--no-progress"]
+    for k, v in case["params"].items():
+        cmd += ["--set", f"{k}={v}"]
+    with open(os.path.join(out, "command.txt"), "w") as f:
+        f.write(" ".join(f"'{a}'" if " " in a else a for a in cmd) + "\n")
+    t0 = time.time()
+    with open(os.path.join(out, "log.txt"), "w") as log:
+        rc = subprocess.run(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT).returncode
+    wall = time.time() - t0
+    if rc != 0:
+        with open(os.path.join(out, "log.txt")) as f:
+            raise RuntimeError(f"{name} failed (rc {rc}):\n{f.read()[-2000:]}")
+    return name, wall
+
+
+def run_all(cases, jobs, reuse):
+    order = sorted(cases, key=lambda n: -cases[n]["cost"])  # longest first
+    walls = {}
+    with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
+        futs = [ex.submit(run_one, n, cases[n], reuse) for n in order]
+        for fu in cf.as_completed(futs):
+            name, wall = fu.result()
+            walls[name] = wall
+            print(f"  {name}: " + ("reused" if wall is None else f"{wall:.1f} s"), flush=True)
+    return walls
+
+
+def load_results(cases):
+    res = {}
+    for name, case in cases.items():
+        out = os.path.join(ROOT, case["params"]["run.output"])
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)
+        ph = read_ph(os.path.join(out, "ph.csv"))
+        if "h_max_m" not in s:  # refused analysis: h_max from the curve itself
+            s["h_max_m"] = float(np.max(ph["depth"]))
+        res[name] = dict(summary=s, ph=ph, dir=out, kw=case["kw"],
+                         rigid=analyze(os.path.join(out, "ph.csv"), ["--indenter-E", "inf"]))
+    return res
+
+
+def analyze(path, extra):
+    """spall-analyze --json on a ph.csv: dict of results, or {'error': one-line message}."""
+    pr = subprocess.run([ANALYZE, path, "--json"] + extra, capture_output=True, text=True)
+    if pr.returncode != 0:
+        lines = (pr.stderr.strip() or pr.stdout.strip()).splitlines()
+        return {"error": lines[-1] if lines else f"exit status {pr.returncode}"}
+    return json.loads(pr.stdout)
+
+
+def read_ph(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    head = rows[0]
+    data = np.array([[float(x) for x in r] for r in rows[1:] if r], dtype=float)
+    return {h: data[:, i] for i, h in enumerate(head)}
+
+
+# ---------------------------------------------------------------- helpers
+def g(s, key, scale=1.0):
+    v = s.get(key)
+    return None if v is None else float(v) * scale
+
+
+def fmt(x, nd=3):
+    if x is None:
+        return "—"
+    if isinstance(x, str):
+        return x
+    if x == 0:
+        return "0"
+    return f"{x:.{nd}g}"
+
+
+def _props(r):
+    s = r["summary"]
+    rg = r["rigid"]
+    return dict(Er_rigid=None if "error" in rg else rg["Er"] * 1e-9,
+                Es_rigid=None if "error" in rg else rg["Es"] * 1e-9,
+                H_rigid=None if "error" in rg else rg["H"] * 1e-9,
+                S_rigid=None if "error" in rg else rg["S"],
+                hc_rigid=None if "error" in rg else rg["hc"] * 1e9,
+                rigid_error=rg.get("error"),
+                E_r=g(s, "E_r_Pa", 1e-9), E_s=g(s, "E_s_Pa", 1e-9), H=g(s, "H_Pa", 1e-9),
+                S=g(s, "S_N_per_m"), h_max=g(s, "h_max_m", 1e9), h_f=g(s, "h_f_m", 1e9),
+                h_c=g(s, "h_c_m", 1e9), broken=int(s.get("broken_bonds", s.get("ruptures", 0))),
+                bodies=int(s.get("bodies", 0)), error=s.get("analysis_error"),
+                wall=g(s, "wall_time_s"), steps=int(s.get("steps", 0)))
+
+
+def props(r):
+    p = _props(r)
+    # E_r and H do not depend on the indenter's modulus: take them from the rigid-indenter
+    # analysis when the sapphire one refused only because E_s would not be positive.
+    if p["E_r"] is None:
+        p["E_r"] = p["Er_rigid"]
+    if p["H"] is None:
+        p["H"] = p["H_rigid"]
+    if p["h_c"] is None:
+        p["h_c"] = p["hc_rigid"]
+    if p["S"] is None:
+        p["S"] = p["S_rigid"]
+    p["E_cmp"] = p["E_s"] if p["E_s"] is not None else p["Es_rigid"]
+    p["E_src"] = "sapphire" if p["E_s"] is not None else ("rigid" if p["Es_rigid"] is not None
+                                                          else None)
+    return p
+
+
+def md_table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    out += ["| " + " | ".join(fmt(c) if not isinstance(c, str) else c for c in r) + " |"
+            for r in rows]
+    return "\n".join(out)
+
+
+def write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for r in rows:
+            w.writerow(["" if c is None else c for c in r])
+
+
+def loading_branch(ph, t_unload):
+    m = ph["time"] <= t_unload
+    return {k: v[m] for k, v in ph.items()}
+
+
+def first_crossing_depth(ph_load, P):
+    """Depth when the applied load first reaches P (linear interpolation between rows)."""
+    load, depth = ph_load["load"], ph_load["depth"]
+    idx = np.nonzero(load >= P)[0]
+    if len(idx) == 0:
+        return np.nan
+    i = idx[0]
+    if i == 0:
+        return depth[0]
+    f = (P - load[i - 1]) / (load[i] - load[i - 1])
+    return depth[i - 1] + f * (depth[i] - depth[i - 1])
+
+
+def hold_ends(ph, cfg, factor=1.0):
+    """(load, depth) at the end of each loading hold (the quasi-static points of the curve)."""
+    r, h, m, n = (cfg["ramp"] * factor, cfg["hold"] * factor, cfg["max_hold"] * factor,
+                  cfg["increments"])
+    out = []
+    for k in range(1, n + 1):
+        t = k * r + (k - 1) * h + (h if k < n else m)
+        i = np.nonzero(ph["time"] <= t * (1 - 1e-9))[0]
+        if len(i):
+            out.append((float(ph["load"][i[-1]]), float(ph["depth"][i[-1]])))
+    return np.array(out)
+
+
+def overlay(ax, results, names, labels, unit_depth=1e9):
+    for n, lab in zip(names, labels):
+        ph = results[n]["ph"]
+        ax.plot(ph["depth"] * unit_depth, ph["load"] * 1e3, lw=1.1, label=lab)
+    ax.set_xlabel("depth h (nm)")
+    ax.set_ylabel("applied load P (mN)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+
+
+def savefig(fig, docdir, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(docdir, "validation", name), dpi=110)
+    plt.close(fig)
+    return f"validation/{name}"
+
+
+# ---------------------------------------------------------------- report
+def report(cfg, cases, res, walls, total_wall, args):
+    docdir = os.path.join(ROOT, cfg["docs"])
+    figdir = os.path.join(docdir, "validation")
+    os.makedirs(figdir, exist_ok=True)
+    t_unload = (cfg["increments"] * cfg["ramp"] + (cfg["increments"] - 1) * cfg["hold"]
+                + cfg["max_hold"])
+    P = {n: props(r) for n, r in res.items()}
+    md = []
+    try:
+        git = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT,
+                             capture_output=True, text=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
+                               cwd=ROOT, capture_output=True, text=True).stdout.strip()
+        git += " (working tree with uncommitted changes)" if dirty else ""
+    except OSError:
+        git = "unknown"
+    bin_git = sorted({str(r["summary"].get("git")) for r in res.values()})
+    git = f"{git}`; runs by binaries built from `{', '.join(bin_git)}"
+    cpu = "unknown"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    n, nz = cfg["nxy"], cfg["nz"]
+    sites = n * n * nz
+    dense_bodies = P["elastic_dense_0.3mN"]["bodies"] - 1
+    p15_bodies = P["porosity_15_3mN"]["bodies"] - 1
+    md.append("# Validation of the nanoindentation model\n")
+    md.append("Generated by `tools/validate.py`; do not edit by hand.\n")
+    md.append("- Reproduce: `/usr/bin/python3 tools/validate.py --jobs 2` (from the repository "
+              "root; builds `build/release`, runs every case under `out/validation/`, writes "
+              "this page and `docs/validation/`)" + (" — this is a `--quick` debug report" if
+                                                     args.quick else ""))
+    md.append(f"- Date: {datetime.datetime.now().strftime('%Y-%m-%d %H:%M')} "
+              f"(UTC {datetime.datetime.utcnow().strftime('%H:%M')}); report at git `{git}`")
+    md.append(f"- Machine: {os.cpu_count()} cores ({cpu}); every run `--threads 1`, "
+              f"{args.jobs} runs at a time")
+    md.append(f"- Domain: {n} x {n} x {nz} lattice sites of a = 116 nm (R = 58 nm), "
+              f"{n * A_LAT * 1e6:.3f} x {n * A_LAT * 1e6:.3f} x {nz * A_LAT * 1e6:.3f} um, "
+              f"{sites} sites: {dense_bodies} particles dense, {p15_bodies} at 15 % porosity; "
+              "indenter sapphire sphere R_i = 500 nm, vertical motion only; sides and bottom "
+              "fixed")
+    md.append(f"- Load schedule (factor 1): {cfg['increments']} loading increments, each a "
+              f"{cfg['ramp'] * 1e9:g} ns ramp + {cfg['hold'] * 1e9:g} ns hold, "
+              f"{cfg['max_hold'] * 1e9:g} ns hold at P_max, {cfg['unload']} unloading "
+              f"increments of {cfg['ramp'] * 1e9:g} + {cfg['hold'] * 1e9:g} ns: "
+              f"{schedule_end(cfg) * 1e9:g} ns in all; local damping alpha = 0.7; "
+              "Oliver-Pharr fit of unloading points with P >= 0.7 P_max, theta = 0.75, "
+              "exact cap area (eq. 5.7); lambda = atomic unless stated")
+    md.append(f"- Runs: {len(cases)}; total wall time of this validation: "
+              f"{total_wall / 60:.1f} min (sum of the runs' own wall times "
+              f"{sum(p['wall'] or 0 for p in P.values()) / 60:.1f} min)\n")
+    md.append("All per-run results are in `out/validation/<case>/summary.json` (with "
+              "`command.txt`, the exact command line). Moduli in GPa, depths in nm.\n")
+    n_rigid = sum(1 for p in P.values() if p["E_src"] == "rigid")
+    md.append("E_r and H come from the run's own Oliver-Pharr analysis (summary.json). E_s needs "
+              "the indenter's modulus: with sapphire (345 GPa, the scene's default) the analysis "
+              "refuses E_s when the measured E_r is at or above the sapphire's own reduced "
+              "modulus (377 GPa), i.e. the sample looks stiffer than a rigid body. For those runs "
+              "the tables also give E_s for a rigid indenter (`spall-analyze ph.csv "
+              "--indenter-E inf`, a named option of the tool, same S, A, E_r and H). "
+              "\"E (cmp)\" is the value compared with the thesis: E_s with sapphire where it "
+              f"exists, otherwise the rigid-indenter E_s ({n_rigid} of {len(P)} runs).\n")
+
+    # ---------------- all runs table
+    allrows = []
+    for name in cases:
+        p = P[name]
+        kw = res[name]["kw"]
+        allrows.append([name, kw["p_max"] * 1e3, kw["porosity"] * 100, kw.get("seed", 1),
+                        kw.get("lam", "atomic"), kw.get("factor", 1.0), p["bodies"] - 1,
+                        p["h_max"], p["h_f"], p["h_c"], p["S"], p["E_r"], p["E_s"],
+                        p["Es_rigid"], p["H"], p["broken"], p["error"] or "", p["wall"]])
+    hdr_all = ["case", "P_max_mN", "porosity_pct", "seed", "lambda", "schedule_factor",
+               "particles", "h_max_nm", "h_f_nm", "h_c_nm", "S_N_per_m", "E_r_GPa", "E_s_GPa",
+               "E_s_rigid_indenter_GPa", "H_GPa", "broken_bonds", "analysis_error", "wall_s"]
+    write_csv(os.path.join(figdir, "all_runs.csv"), hdr_all, allrows)
+
+    # ---------------- case 1: elastic dense block vs Hertz
+    md.append("## 1. Elastic indentation of a dense block vs Hertz\n")
+    r = res["elastic_dense_0.3mN"]
+    pd = P["elastic_dense_0.3mN"]
+    k0 = A_LAT ** 2 * E_YSZ / LAMBDA_ATOMIC
+    C11 = 13 * k0 / (3 * A_LAT)
+    C12 = 7 * k0 / (3 * A_LAT)
+    E_b = (C11 - C12) * (C11 + 2 * C12) / (C11 + C12)
+    nu_b = C12 / (C11 + C12)
+    Er_block = 1 / ((1 - nu_b ** 2) / E_b + (1 - NU_SAP ** 2) / E_SAP)
+    Er_mat = 1 / ((1 - NU_YSZ ** 2) / E_YSZ + (1 - NU_SAP ** 2) / E_SAP)
+    R_star = 1 / (1 / R_IND + 1 / R_P)
+    ld = loading_branch(r["ph"], t_unload)
+    h = ld["depth"]
+    Pm = ld["load"]
+    # reaction (contact force) vs depth is the quasi-static load the sample carries
+    Rc = ld["reaction"] if "reaction" in ld else Pm
+    hh = np.linspace(0, max(h.max(), 1e-12) * 1.05, 200)
+
+    def hertz(Er, R, x):
+        return 4 / 3 * Er * np.sqrt(R) * np.clip(x, 0, None) ** 1.5
+
+    # effective E_r of the measured curve (end-of-hold points: P = C h^1.5, R = R_i)
+    he = hold_ends(r["ph"], cfg)
+    hP, hh_ = he[:, 0], he[:, 1]
+    mpos = hh_ > 0
+    C = (np.sum(hP[mpos] * hh_[mpos] ** 1.5) / np.sum(hh_[mpos] ** 3) if mpos.any()
+         else float("nan"))
+    Er_fit = 3 * C / (4 * math.sqrt(R_IND))
+    Er_fit_particle = 3 * C / (4 * math.sqrt(R_star))
+    hmaxd = float(hh_[-1])  # depth at the end of the hold at P_max
+    # depth predicted at the measured P_max by each
+    Pmax = float(hP[-1])
+    dpred = {
+        "block continuum": (3 * Pmax / (4 * Er_block * math.sqrt(R_IND))) ** (2 / 3),
+        "particle-material continuum": (3 * Pmax / (4 * Er_mat * math.sqrt(R_IND))) ** (2 / 3),
+        "single particle contact": (3 * Pmax / (4 * Er_mat * math.sqrt(R_star))) ** (2 / 3),
+    }
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.plot(r["ph"]["depth"] * 1e9, r["ph"]["load"] * 1e3, "k-", lw=1, label="DEM, applied load")
+    ax.plot(h * 1e9, Rc * 1e3, color="0.6", lw=0.8, label="DEM loading, contact reaction")
+    ax.plot(hh_ * 1e9, hP * 1e3, "ko", ms=4, label="DEM, end of each hold")
+    ax.plot(hh * 1e9, hertz(Er_block, R_IND, hh) * 1e3, "--",
+            label=f"Hertz, block E_b={E_b * 1e-12:.0f} TPa (E_r={Er_block * 1e-9:.0f} GPa), R_i")
+    ax.plot(hh * 1e9, hertz(Er_mat, R_IND, hh) * 1e3, "-.",
+            label=f"Hertz, YSZ 200 GPa (E_r={Er_mat * 1e-9:.0f} GPa), R_i")
+    ax.plot(hh * 1e9, hertz(Er_mat, R_star, hh) * 1e3, ":",
+            label=f"Hertz, indenter on one particle, R*={R_star * 1e9:.1f} nm")
+    ax.set_ylim(0, Pmax * 1e3 * 1.3)
+    ax.set_xlabel("depth h (nm)")
+    ax.set_ylabel("load P (mN)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    ax.set_title("dense block, P_max 0.3 mN")
+    f1 = savefig(fig, docdir, "case1_hertz.png")
+    write_csv(os.path.join(figdir, "case1_hertz.csv"),
+              ["quantity", "value", "unit"],
+              [["k0 = A_B E / lambda (atomic)", k0, "N/m"], ["C11 = 13 k0/(3a)", C11 * 1e-9, "GPa"],
+               ["C12 = 7 k0/(3a)", C12 * 1e-9, "GPa"], ["E_b [001] uniaxial stress", E_b * 1e-9,
+                                                         "GPa"],
+               ["nu_b [001]", nu_b, "-"], ["E_r block + sapphire", Er_block * 1e-9, "GPa"],
+               ["E_r YSZ + sapphire", Er_mat * 1e-9, "GPa"], ["R* indenter-particle",
+                                                            R_star * 1e9, "nm"],
+               ["measured P_max", Pmax * 1e3, "mN"], ["measured h at P_max (max depth)",
+                                                     hmaxd * 1e9, "nm"],
+               ["h predicted, block continuum", dpred["block continuum"] * 1e9, "nm"],
+               ["h predicted, YSZ continuum", dpred["particle-material continuum"] * 1e9, "nm"],
+               ["h predicted, single particle contact", dpred["single particle contact"] * 1e9,
+                "nm"],
+               ["fitted E_r with R_i (P = C h^1.5)", Er_fit * 1e-9, "GPa"],
+               ["fitted E* with R*", Er_fit_particle * 1e-9, "GPa"],
+               ["broken bonds", pd["broken"], "-"], ["E_s (Oliver-Pharr)", pd["E_s"], "GPa"],
+               ["H (Oliver-Pharr)", pd["H"], "GPa"]])
+    md.append(f"Dense block (porosity 0, {pd['bodies'] - 1} particles), P_max = 0.3 mN. Block "
+              "modulus: the analytic lattice value (not a separate run; "
+              "`tests/test_lattice_elasticity.cpp` checks the engine against it): with lambda "
+              f"= atomic every bond has k0 = A_B E / lambda = {k0:.3g} N/m, C11 = 13 k0/(3a) = "
+              f"{C11 * 1e-12:.0f} TPa, C12 = C44 = 7 k0/(3a) = {C12 * 1e-12:.0f} TPa, so the "
+              f"[001] uniaxial-stress modulus E_b = {E_b * 1e-12:.0f} TPa, nu_b = {nu_b:.2f}. "
+              f"With sapphire, E_r(block) = {Er_block * 1e-9:.0f} GPa (the indenter's own "
+              f"compliance dominates); E_r(YSZ 200 GPa) = {Er_mat * 1e-9:.0f} GPa.\n")
+    md.append(md_table(["prediction / measurement", f"depth at P = {Pmax * 1e3:.2g} mN (nm)"],
+                       [["DEM (end of the hold at P_max)", hmaxd * 1e9],
+                        ["Hertz, block continuum, R_i = 500 nm", dpred["block continuum"] * 1e9],
+                        ["Hertz, YSZ continuum, R_i = 500 nm",
+                         dpred["particle-material continuum"] * 1e9],
+                        [f"Hertz, indenter on one particle, R* = {R_star * 1e9:.1f} nm",
+                         dpred["single particle contact"] * 1e9]]))
+    md.append(f"\nLeast-squares P = C h^1.5 through the end-of-hold points gives E_r = "
+              f"{Er_fit * 1e-9:.3g} GPa if read with R_i, or E* = {Er_fit_particle * 1e-9:.3g} "
+              f"GPa with R* (the YSZ-sapphire value is {Er_mat * 1e-9:.0f} GPa). "
+              f"Broken bonds: {pd['broken']}. Oliver-Pharr on this run: "
+              + (f"E_s = {fmt(pd['E_s'])} GPa, H = {fmt(pd['H'])} GPa."
+                 if not pd["error"] else f"refused: {pd['error']}") + "\n")
+    closest = min(dpred, key=lambda k: abs(math.log(dpred[k] / hmaxd)) if hmaxd > 0 else 0)
+    md.append(f"The measured curve is closest to the **{closest}** prediction "
+              f"(ratio of depths DEM / prediction: " + ", ".join(
+                  f"{k} {hmaxd / v:.2f}" for k, v in dpred.items()) + ").\n")
+    dy, dm, ds = (dpred["particle-material continuum"], dpred["single particle contact"],
+                  dpred["block continuum"])
+    between = min(dy, dm) <= hmaxd <= max(dy, dm)
+    md.append(f"Reading: the bond lattice is {E_b / E_YSZ:.0f} times stiffer than YSZ, so a "
+              "continuum of the block's modulus would deform almost only the sapphire (depth "
+              f"{ds * 1e9:.3g} nm); the measured depth is {hmaxd / ds:.2g} times that. The "
+              "compliance is in the Hertz contacts (indenter on the top particles, particle on "
+              "particle, E = 200 GPa), which the lattice modulus does not contain. "
+              + ("The curve lies between the YSZ-continuum prediction (a flat YSZ half-space) "
+                 "and the single-particle contact (the indenter on one sphere of R = 58 nm), "
+                 "as expected when a few top particles share the load: it follows the "
+                 "particle-material modulus, not the block modulus."
+                 if between else
+                 "The curve does not lie between the YSZ-continuum and single-particle "
+                 "predictions; see the figure.") + "\n")
+    md.append(f"![case 1]({f1})\n")
+    case1 = dict(closest=closest, hmax=hmaxd * 1e9, dpred={k: v * 1e9 for k, v in dpred.items()},
+                 Er_fit=Er_fit * 1e-9, Efit_particle=Er_fit_particle * 1e-9, broken=pd["broken"])
+
+    # ---------------- case 2: 1, 3, 5 mN
+    md.append("## 2. Loading curves for 1, 3, 5 mN coincide (thesis Fig. 6.9)\n")
+    names = ["load_1mN_p10", "load_3mN_p10", "load_5mN_p10"]
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    overlay(ax, res, names, ["1 mN", "3 mN", "5 mN"])
+    ax.set_title("10 % porosity, seed 1")
+    f2 = savefig(fig, docdir, "case2_loads_overlay.png")
+    lds = [loading_branch(res[nm]["ph"], t_unload) for nm in names]
+    common = min(l_["load"].max() for l_ in lds)
+    grid = np.linspace(0.05 * common, common, 60)
+    depths = np.array([[first_crossing_depth(l_, p) for p in grid] for l_ in lds])
+    diff = np.nanmax(depths, axis=0) - np.nanmin(depths, axis=0)
+    maxdiff = float(np.nanmax(diff)) * 1e9
+    imax = int(np.nanargmax(diff))
+    rel = maxdiff / (float(np.nanmean(depths[:, imax])) * 1e9)
+    # at the end of each 1 mN hold level (quasi-static points): compare the depth at the end of
+    # the hold of equal load in the other curves where one exists (3 mN and 5 mN hold levels
+    # coincide with 1 mN's only at 1 mN for the 5 mN curve)
+    rows2 = []
+    for nm in names:
+        p = P[nm]
+        rows2.append([nm, p["h_max"], p["h_f"], p["E_r"], p["E_s"], p["Es_rigid"], p["H"],
+                      p["broken"], p["error"] or ""])
+    write_csv(os.path.join(figdir, "case2_loads.csv"),
+              ["case", "h_max_nm", "h_f_nm", "E_r_GPa", "E_s_GPa", "E_s_rigid_indenter_GPa",
+               "H_GPa", "broken_bonds", "analysis_error"], rows2)
+    write_csv(os.path.join(figdir, "case2_depth_at_equal_load.csv"),
+              ["load_mN", "h_1mN_nm", "h_3mN_nm", "h_5mN_nm", "spread_nm"],
+              [[grid[i] * 1e3] + list(depths[:, i] * 1e9) + [diff[i] * 1e9]
+               for i in range(len(grid))])
+    md.append(md_table(["case", "h_max (nm)", "h_f (nm)", "E_r", "E_s", "E_s rigid ind.",
+                        "H (GPa)", "broken bonds", "analysis error"], rows2))
+    md.append(f"\nOn the common range 0-{common * 1e3:.2g} mN, the depth at which each curve "
+              "first reaches a load (interpolated between rows) differs by at most "
+              f"**{maxdiff:.3g} nm** ({rel * 100:.0f} % of the depth there, at "
+              f"P = {grid[imax] * 1e3:.2g} mN). Table: `validation/case2_depth_at_equal_load.csv`."
+              " The three schedules have the same durations, so the load rate grows with P_max "
+              "(as in the thesis's fixed step count); the faster ramps lag further behind the "
+              "quasi-static curve.\n")
+    he2 = {nm: hold_ends(res[nm]["ph"], cfg) for nm in names}
+    qs = []
+    for a_, b_ in ((0, 1), (0, 2), (1, 2)):
+        A_, B_ = he2[names[a_]], he2[names[b_]]
+        for pa_, da_ in A_:
+            for pb_, db_ in B_:
+                if abs(pa_ - pb_) < 1e-9 * max(pa_, 1e-12) + 1e-12:
+                    qs.append([pa_ * 1e3, names[a_], da_ * 1e9, names[b_], db_ * 1e9,
+                               (db_ - da_) * 1e9, 100 * (db_ - da_) / da_ if da_ else None])
+    write_csv(os.path.join(figdir, "case2_hold_ends.csv"),
+              ["load_mN", "case_a", "h_a_nm", "case_b", "h_b_nm", "diff_nm", "diff_pct"], qs)
+    if qs:
+        md.append("Quasi-static comparison: depth at the end of a hold at the same load level in "
+                  "two curves:\n")
+        md.append(md_table(["load (mN)", "curve a", "h_a (nm)", "curve b", "h_b (nm)",
+                            "h_b - h_a (nm)", "%"], qs))
+        md.append("")
+    if qs:
+        worst = max(abs(q[6]) for q in qs if q[6] is not None)
+        md.append(f"Reading: at equal load the end-of-hold (quasi-static) depths of different "
+                  f"P_max agree within {worst:.2g} %, i.e. the loading curves "
+                  + ("coincide" if worst < 5 else "do not coincide") + " once each load level "
+                  "has settled; the larger differences on the ramps (above) are the dynamic lag "
+                  "of the faster ramps of the higher P_max, the effect the thesis blames for the "
+                  "visible deviation in Fig. 6.9 (6.2.1).\n")
+    md.append(f"![case 2]({f2})\n")
+    case2 = dict(maxdiff=maxdiff, rel=rel, at=grid[imax] * 1e3, common=common * 1e3,
+                 rows=rows2, hold_pairs=qs)
+
+    # ---------------- case 3: porosity series
+    md.append("## 3. Porosity 5-30 % at 3 mN, seed 1 (thesis Figs. 6.13-6.15)\n")
+    pors = [5, 10, 15, 20, 25, 30]
+    pn = {5: "porosity_5_3mN", 10: "load_3mN_p10", 15: "porosity_15_3mN",
+          20: "porosity_20_3mN", 25: "porosity_25_3mN", 30: "porosity_30_3mN"}
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    overlay(ax, res, [pn[q] for q in pors], [f"{q} %" for q in pors])
+    ax.set_title("3 mN, seed 1 (nested microstructures)")
+    f3a = savefig(fig, docdir, "case3_porosity_overlay.png")
+    rows3 = []
+    for q in pors:
+        p = P[pn[q]]
+        rows3.append([q, p["bodies"] - 1, p["h_max"], p["h_f"], p["h_c"], p["S"], p["E_r"],
+                      p["E_cmp"], p["H"], p["E_s"], p["Es_rigid"], p["broken"], p["error"] or ""])
+    hdr3 = ["porosity_pct", "particles", "h_max_nm", "h_f_nm", "h_c_nm", "S_N_per_m", "E_r_GPa",
+            "E_compare_GPa", "H_GPa", "E_s_sapphire_GPa", "E_s_rigid_indenter_GPa",
+            "broken_bonds", "analysis_error"]
+    write_csv(os.path.join(figdir, "case3_porosity.csv"), hdr3, rows3)
+    md.append(md_table(["porosity %", "particles", "h_max", "h_f", "h_c", "S (N/m)", "E_r",
+                        "E (cmp)", "H", "E_s sapphire", "E_s rigid", "broken", "error"], rows3))
+    ok = [(row[0], row[7], row[8]) for row in rows3 if row[7] is not None]
+    fig, axs = plt.subplots(1, 2, figsize=(9, 3.8))
+    slopes = {}
+    if ok:
+        x = np.array([o[0] for o in ok], float)
+        for ax, j, lab in ((axs[0], 1, "E (cmp) (GPa)"), (axs[1], 2, "H (GPa)")):
+            y = np.array([o[j] for o in ok], float)
+            ax.plot(x, y, "o-")
+            if len(x) >= 2:
+                c = np.polyfit(x, y, 1)
+                slopes[lab] = c[0]
+                ax.plot(x, np.polyval(c, x), "k--", lw=0.8,
+                        label=f"fit: {c[0]:.3g} GPa per % ")
+                ax.legend(fontsize=8)
+            if j == 1:
+                er = [row[6] for row in rows3 if row[7] is not None]
+                ax.plot(x, er, "s--", color="C2", label="E_r")
+                ax.legend(fontsize=8)
+            ax.set_xlabel("porosity (%)")
+            ax.set_ylabel(lab)
+            ax.grid(alpha=0.3)
+    axs[0].axhspan(62, 100, color="r", alpha=0.1)
+    axs[1].axhspan(4.1, 11.4, color="r", alpha=0.1)
+    axs[0].set_title("E vs porosity (red: thesis 62-100 GPa)", fontsize=9)
+    axs[1].set_title("H vs porosity (red: thesis 4.1-11.4 GPa)", fontsize=9)
+    f3b = savefig(fig, docdir, "case3_E_H_vs_porosity.png")
+    mono_h = all((rows3[i][2] or 0) < (rows3[i + 1][2] or 0) for i in range(len(rows3) - 1))
+    md.append(f"\nh_max increases monotonically with porosity: **{'yes' if mono_h else 'no'}**. "
+              + (f"Linear fits: E_s {slopes.get('E (cmp) (GPa)', float('nan')):.3g} GPa per % "
+                 f"porosity, H {slopes.get('H (GPa)', float('nan')):.3g} GPa per %. "
+                 if slopes else "") + "Shaded: the thesis's range (Table 6.1).\n")
+    if ok and len(ok) >= 2:
+        e0, e1 = ok[0][1], ok[-1][1]
+        h0, h1 = ok[0][2], ok[-1][2]
+        er_ = [row[6] for row in rows3 if row[6] is not None]
+        md.append(f"Reading: from {ok[0][0]} % to {ok[-1][0]} % porosity, E (cmp) goes "
+                  f"{e0:.3g} -> {e1:.3g} GPa ({100 * (e1 - e0) / e0:+.0f} %), E_r "
+                  f"{er_[0]:.3g} -> {er_[-1]:.3g} GPa ({100 * (er_[-1] - er_[0]) / er_[0]:+.0f} %)"
+                  f", H {h0:.3g} -> {h1:.3g} GPa ({100 * (h1 - h0) / h0:+.0f} %). The thesis "
+                  "reports both falling roughly linearly (Figs. 6.14, 6.15): "
+                  + ("E and H fall here too" if e1 < e0 and h1 < h0 else
+                     "here the trend is not that (see the table)") + ".\n")
+    same = [f"{rows3[i][0]}/{rows3[i + 1][0]} %" for i in range(len(rows3) - 1)
+            if rows3[i][2] and rows3[i + 1][2]
+            and abs(rows3[i + 1][2] - rows3[i][2]) < 0.005 * rows3[i][2]]
+    if same:
+        md.append("Curves that nearly coincide (h_max within 0.5 %): " + ", ".join(same) +
+                  " — the extra deletions of the nested microstructure lie outside the few "
+                  "particles under the indenter, so one seed is a noisy sample of the trend.\n")
+    md.append(f"![case 3 overlay]({f3a})\n\n![case 3 E, H]({f3b})\n")
+    case3 = dict(rows=rows3, mono=mono_h, slopes=slopes)
+
+    # ---------------- case 4: seeds
+    md.append("## 4. Microstructure scatter: 4 seeds at 5 mN, 15 % (thesis Figs. 6.6-6.8)\n")
+    sn = [f"seed_{k}_5mN_p15" for k in (1, 2, 3, 4)]
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    overlay(ax, res, sn, [f"seed {k}" for k in (1, 2, 3, 4)])
+    ax.set_title("5 mN, 15 % porosity")
+    f4 = savefig(fig, docdir, "case4_seeds_overlay.png")
+    rows4 = []
+    for k, nm in zip((1, 2, 3, 4), sn):
+        p = P[nm]
+        rows4.append([k, p["h_max"], p["h_f"], p["E_cmp"], p["H"], p["E_r"], p["broken"],
+                      p["error"] or ""])
+    Es = np.array([r_[3] for r_ in rows4 if r_[3] is not None], float)
+    Hs = np.array([r_[4] for r_ in rows4 if r_[4] is not None], float)
+    Ers = np.array([r_[5] for r_ in rows4 if r_[5] is not None], float)
+    stats = dict(Er_mean=Ers.mean() if len(Ers) else None,
+                 Er_std=Ers.std(ddof=1) if len(Ers) > 1 else None,
+                 E_mean=Es.mean() if len(Es) else None,
+                 E_std=Es.std(ddof=1) if len(Es) > 1 else None,
+                 H_mean=Hs.mean() if len(Hs) else None,
+                 H_std=Hs.std(ddof=1) if len(Hs) > 1 else None, n=len(Es))
+    rows4b = rows4 + [["mean", None, None, stats["E_mean"], stats["H_mean"], stats["Er_mean"],
+                       None, ""],
+                      ["std (n-1)", None, None, stats["E_std"], stats["H_std"], stats["Er_std"],
+                       None, ""]]
+    write_csv(os.path.join(figdir, "case4_seeds.csv"),
+              ["seed", "h_max_nm", "h_f_nm", "E_compare_GPa", "H_GPa", "E_r_GPa", "broken_bonds",
+               "analysis_error"], rows4b)
+    md.append(md_table(["seed", "h_max", "h_f", "E (cmp)", "H", "E_r", "broken", "error"],
+                       rows4b))
+    if stats["E_mean"] is not None:
+        md.append(f"\nOver {stats['n']} analysable seeds: E_s = {stats['E_mean']:.3g} "
+                  f"± {fmt(stats['E_std'])} GPa, H = {stats['H_mean']:.3g} ± "
+                  f"{fmt(stats['H_std'])} GPa, E_r = {fmt(stats['Er_mean'])} ± "
+                  f"{fmt(stats['Er_std'])} GPa (coefficient of variation of E_s and H "
+                  f"{fmt(100 * (stats['E_std'] or 0) / stats['E_mean'], 2)} % and "
+                  f"{fmt(100 * (stats['H_std'] or 0) / stats['H_mean'], 2)} %).\n")
+    md.append(f"![case 4]({f4})\n")
+    case4 = dict(rows=rows4, stats=stats)
+
+    # ---------------- case 5: convergence
+    md.append("## 5. Quasi-static convergence of the load schedule (3 mN, 15 %, seed 1)\n")
+    facs = [0.25, 0.5, 1.0, 2.0]
+    fn = {0.25: "schedule_x0.25_3mN_p15", 0.5: "schedule_x0.5_3mN_p15", 1.0: "porosity_15_3mN",
+          2.0: "schedule_x2_3mN_p15"}
+    rows5 = []
+    for f_ in facs:
+        p = P[fn[f_]]
+        rows5.append([f_, schedule_end(cfg, f_) * 1e9, cfg["ramp"] * f_ * 1e9, p["h_max"],
+                      p["h_f"], p["S"], p["E_cmp"], p["H"], p["broken"], p["error"] or ""])
+    write_csv(os.path.join(figdir, "case5_schedule.csv"),
+              ["factor", "duration_ns", "ramp_ns", "h_max_nm", "h_f_nm", "S_N_per_m", "E_s_GPa",
+               "H_GPa", "broken_bonds", "analysis_error"], rows5)
+    md.append(md_table(["factor", "duration (ns)", "ramp (ns)", "h_max", "h_f", "S (N/m)", "E_s",
+                        "H", "broken", "error"], rows5))
+
+    def change(a, b):
+        return None if a is None or b is None else 100 * (b - a) / a
+
+    conv = {}
+    for (fa, fb) in ((0.25, 0.5), (0.5, 1.0), (1.0, 2.0)):
+        a, b = P[fn[fa]], P[fn[fb]]
+        conv[(fa, fb)] = dict(E=change(a["E_cmp"], b["E_cmp"]), Er=change(a["E_r"], b["E_r"]),
+                              H=change(a["H"], b["H"]),
+                              h=change(a["h_max"], b["h_max"]))
+    md.append("\nChange when the schedule duration doubles (percent of the shorter one's value):"
+              "\n")
+    md.append(md_table(["doubling", "E_s change %", "E_r change %", "H change %",
+                        "h_max change %"],
+                       [[f"x{a:g} -> x{b:g}", v["E"], v["Er"], v["H"], v["h"]]
+                        for (a, b), v in conv.items()]))
+    c12 = conv[(1.0, 2.0)]
+    passed = (c12["E"] is not None and c12["H"] is not None and abs(c12["E"]) < 5
+              and abs(c12["H"]) < 5)
+    # recommendation: shortest factor whose doubling changes E and H by < 5 %
+    # (every doubling from it on stays under 5 %)
+    rec = None
+    for (a, b), v in reversed(list(conv.items())):
+        if v["E"] is not None and v["H"] is not None and abs(v["E"]) < 5 and abs(v["H"]) < 5:
+            rec = a
+        else:
+            break
+    md.append(f"\nDoubling the base schedule (x1 -> x2) changes E_s by {fmt(c12['E'], 2)} % and H "
+              f"by {fmt(c12['H'], 2)} %: the 5 % criterion is **{'met' if passed else 'not met'}"
+              "**. " + (f"The shortest schedule from which every further doubling stays under 5 % is "
+                        f"x{rec:g} "
+                        f"({schedule_end(cfg, rec) * 1e9:g} ns in all, ramp "
+                        f"{cfg['ramp'] * rec * 1e9:g} ns per increment)." if rec is not None else
+                        "No tested doubling stays under 5 % for both E_s and H.") + "\n")
+    ref = P[fn[2.0]]
+    short = []
+    for f_ in (0.25, 0.5, 1.0):
+        q = P[fn[f_]]
+        short.append(f"x{f_:g}: E {fmt(change(ref['E_cmp'], q['E_cmp']), 2)} %, H "
+                     f"{fmt(change(ref['H'], q['H']), 2)} %, h_max "
+                     f"{fmt(change(ref['h_max'], q['h_max']), 2)} %")
+    md.append("Relative to the longest schedule (x2, the scene's current default durations), "
+              "the shorter ones differ by: " + "; ".join(short) + ". A short schedule (the "
+              "thesis's fixed step count whatever the load, 6.2.1) lets the indenter lag and "
+              "overshoot, which moves h_max and the unloading slope. Recommendation for the "
+              "default: " + (f"ramps and holds of at least {cfg['ramp'] * rec * 1e9:g} ns per "
+                             f"increment (x{rec:g}); the scene's 2 ns / 2 ns / 4 ns (x2) is on "
+                             "the safe side." if rec is not None else
+                             "longer than x2; not established by these runs.") + "\n")
+    md.append(f"E_s with the sapphire indenter amplifies changes of E_r when E_r is near the "
+              f"sapphire's limit (377 GPa); at x1 -> x2 E_r itself changes by "
+              f"{fmt(c12['Er'], 2)} % and H by {fmt(c12['H'], 2)} %.\n")
+    fig, axs = plt.subplots(1, 3, figsize=(11, 3.5))
+    d = [schedule_end(cfg, f_) * 1e9 for f_ in facs]
+    for ax, j, lab in ((axs[0], 6, "E (cmp) (GPa)"), (axs[1], 7, "H (GPa)"), (axs[2], 3,
+                                                                        "h_max (nm)")):
+        ax.plot(d, [r_[j] if r_[j] is not None else np.nan for r_ in rows5], "o-")
+        ax.set_xscale("log", base=2)
+        ax.set_xticks(d)
+        ax.set_xticklabels([f"{x:g}" for x in d])
+        ax.set_xlabel("schedule duration (ns)")
+        ax.set_ylabel(lab)
+        ax.grid(alpha=0.3)
+    f5a = savefig(fig, docdir, "case5_convergence.png")
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    overlay(ax, res, [fn[f_] for f_ in facs], [f"x{f_:g} ({schedule_end(cfg, f_) * 1e9:g} ns)"
+                                               for f_ in facs])
+    f5b = savefig(fig, docdir, "case5_schedule_overlay.png")
+    md.append(f"![case 5]({f5a})\n\n![case 5 curves]({f5b})\n")
+    case5 = dict(rows=rows5, conv={f"x{a:g}->x{b:g}": v for (a, b), v in conv.items()},
+                 passed=passed, rec=rec)
+
+    # ---------------- case 6: Table 6.1
+    md.append("## 6. Comparison with thesis Table 6.1\n")
+    ok_E = [row[7] for row in rows3 if row[7] is not None]
+    ok_H = [row[8] for row in rows3 if row[8] is not None]
+    thisE = f"{min(ok_E):.3g} - {max(ok_E):.3g}" if ok_E else "—"
+    thisH = f"{min(ok_H):.3g} - {max(ok_H):.3g}" if ok_H else "—"
+    ok_Er = [row[6] for row in rows3 if row[6] is not None]
+    rows6 = [["**this model, porosity 5-30 %, 3 mN, seed 1: E (cmp)**", thisE, thisH]]
+    if ok_Er:
+        rows6.append(["**same runs, reduced modulus E_r**",
+                      f"{min(ok_Er):.3g} - {max(ok_Er):.3g}", thisH])
+    if stats["E_mean"] is not None:
+        rows6.append(["**this model, 5 mN 15 %, 4 seeds (mean ± std)**",
+                      f"{stats['E_mean']:.3g} ± {fmt(stats['E_std'])}",
+                      f"{stats['H_mean']:.3g} ± {fmt(stats['H_std'])}"])
+    rows6 += [list(t) for t in THESIS_TABLE]
+    write_csv(os.path.join(figdir, "case6_table61.csv"), ["reference", "E_GPa", "H_GPa"],
+              [[c.replace("*", "") for c in r_] for r_ in rows6])
+    md.append(md_table(["reference", "elastic modulus (GPa)", "hardness (GPa)"], rows6))
+    case6 = dict(E=thisE, H=thisH)
+    md.append("\n%CASE6_TEXT%\n")
+
+    # ---------------- case 7: lambda
+    md.append("## 7. The lambda choice (MODEL §3): atomic vs pair distance (5 mN, 15 %, seed 1)\n")
+    la, lp = "seed_1_5mN_p15", "lambda_pair_5mN_p15"
+
+    def onset(ph):
+        b = ph["broken_bonds"]
+        idx = np.nonzero(b > 0)[0]
+        return None if len(idx) == 0 else float(ph["load"][idx[0]] * 1e3)
+
+    on = {la: onset(res[la]["ph"]), lp: onset(res[lp]["ph"])}
+    rows7 = []
+    for nm, lab in ((la, "atomic (0.52 nm)"), (lp, "pair_distance (b0_ij)")):
+        p = P[nm]
+        rows7.append([lab, p["h_max"], p["h_f"], p["E_cmp"], p["H"], p["E_r"], p["broken"],
+                      on[nm] if on[nm] is not None else "none", p["error"] or ""])
+    rows7.append(["thesis (5 mN, 15 %)", None, None, "62-100 (5-30 %)", "4.1-11.4 (5-30 %)",
+                  None, None, "pop-in from ~2 mN, fracture near 5 mN", ""])
+    write_csv(os.path.join(figdir, "case7_lambda.csv"),
+              ["lambda", "h_max_nm", "h_f_nm", "E_s_GPa", "H_GPa", "E_r_GPa", "broken_bonds",
+               "first_break_load_mN", "analysis_error"], rows7)
+    md.append(md_table(["lambda", "h_max", "h_f", "E (cmp)", "H", "E_r", "broken bonds",
+                        "load at first break (mN)", "error"], rows7))
+    extra7 = ["lambda_pair_3mN_p5", "lambda_pair_3mN_p15", "lambda_pair_3mN_p30", lp,
+              "lambda_pair_5mN_p15_x2", "lambda_pair_5mN_p15_x4"]
+    rows7b = []
+    for nm in extra7:
+        p = P[nm]
+        kw = res[nm]["kw"]
+        rows7b.append([nm, kw["p_max"] * 1e3, kw["porosity"] * 100, kw.get("factor", 1.0),
+                       p["h_max"], p["E_r"], p["E_cmp"], p["H"], p["broken"],
+                       onset(res[nm]["ph"]) or "none", p["error"] or "", p["wall"]])
+    hdr7b = ["case", "P_max_mN", "porosity_pct", "schedule_factor", "h_max_nm", "E_r_GPa",
+             "E_cmp_GPa", "H_GPa", "broken_bonds", "first_break_load_mN", "analysis_error",
+             "wall_s"]
+    write_csv(os.path.join(figdir, "case7_pair_distance_runs.csv"), hdr7b, rows7b)
+    md.append("\nFurther lambda = pair distance runs (cheap: the softer bonds allow a ~17 times "
+              "longer time step): porosity at 3 mN, and longer schedules at 5 mN, 15 %:\n")
+    md.append(md_table(["case", "P_max", "por %", "sched", "h_max", "E_r", "E (cmp)", "H",
+                        "broken", "first break (mN)", "error", "wall s"], rows7b))
+    fig, axs = plt.subplots(1, 2, figsize=(10, 4))
+    overlay(axs[0], res, [la, lp], ["lambda = atomic", "lambda = pair distance"])
+    for nm, lab in ((la, "atomic"), (lp, "pair distance")):
+        ph = res[nm]["ph"]
+        axs[1].plot(ph["time"] * 1e9, ph["broken_bonds"], label=f"{lab}: broken bonds")
+    ax2 = axs[1].twinx()
+    ph = res[la]["ph"]
+    ax2.plot(ph["time"] * 1e9, ph["load"] * 1e3, "k:", lw=0.8, label="applied load")
+    ax2.set_ylabel("applied load (mN)")
+    axs[1].set_xlabel("time (ns)")
+    axs[1].set_ylabel("broken bonds")
+    axs[1].grid(alpha=0.3)
+    axs[1].legend(fontsize=8, loc="upper left")
+    f7 = savefig(fig, docdir, "case7_lambda.png")
+    md.append(f"\n![case 7]({f7})\n")
+    md.append("%CASE7_TEXT%\n")
+    pr7 = [r_ for r_ in rows7b if r_[5] is not None]
+    if pr7:
+        ons = [r_[9] for r_ in rows7b if not isinstance(r_[9], str)]
+        md.append(f"With pair distance, over these runs E_r spans {min(r_[5] for r_ in pr7):.3g}-"
+                  f"{max(r_[5] for r_ in pr7):.3g} GPa, E (cmp) "
+                  f"{min(r_[6] for r_ in pr7):.3g}-{max(r_[6] for r_ in pr7):.3g} GPa and H "
+                  f"{min(r_[7] for r_ in pr7):.3g}-{max(r_[7] for r_ in pr7):.3g} GPa; bonds "
+                  f"break in every run ({min(r_[8] for r_ in rows7b)}-"
+                  f"{max(r_[8] for r_ in rows7b)} bonds), the first at "
+                  + (f"{min(ons):.2g}-{max(ons):.2g} mN" if ons else "no load") +
+                  ". The load at first break is read from ph.csv rows (every 50 steps).\n")
+    # bond scales
+    k_pair = A_LAT ** 2 * E_YSZ / A_LAT
+    d_at = math.sqrt(math.pi ** 2 * GAMMA * LAMBDA_ATOMIC / (2 * E_YSZ))
+    d_pa = math.sqrt(math.pi ** 2 * GAMMA * A_LAT / (2 * E_YSZ))
+    s_at = math.sqrt(GAMMA * E_YSZ / (2 * LAMBDA_ATOMIC))
+    s_pa = math.sqrt(GAMMA * E_YSZ / (2 * A_LAT))
+    case7 = dict(rows=rows7, onset=on, k_at=k0, k_pa=k_pair, d_at=d_at, d_pa=d_pa, s_at=s_at,
+                 s_pa=s_pa)
+
+    # ---------------- case 8: refusals
+    md.append("## 8. Oliver-Pharr refuses curves it cannot analyse (MODEL §10)\n")
+    src = os.path.join(res["porosity_15_3mN"]["dir"], "ph.csv")
+    with open(src) as f:
+        lines = f.read().splitlines()
+    head, body = lines[0], lines[1:]
+    cols = head.split(",")
+    it, ih = cols.index("time"), cols.index("depth")
+    rows_ = [ln.split(",") for ln in body]
+    # (a) truncated where the hold at P_max ends, before unloading starts
+    trunc = [ln for ln, r_ in zip(body, rows_) if float(r_[it]) <= t_unload]
+    pa = os.path.join(figdir, "case8_no_unloading.csv")
+    with open(pa, "w") as f:
+        f.write("\n".join([head] + trunc) + "\n")
+    # (b) negative unloading slope: depth grows while the load falls (mirror the unloading
+    # depths about h_max)
+    hmax_ = max(float(r_[ih]) for r_, ln in zip(rows_, body) if float(r_[it]) <= t_unload)
+    neg = []
+    for r_ in rows_:
+        r2 = list(r_)
+        if float(r_[it]) > t_unload:
+            r2[ih] = repr(2 * hmax_ - float(r_[ih]))
+        neg.append(",".join(r2))
+    pb = os.path.join(figdir, "case8_negative_slope.csv")
+    with open(pb, "w") as f:
+        f.write("\n".join([head] + neg) + "\n")
+    out8 = []
+    for pth, lab in ((pa, "no unloading (ph.csv truncated at the end of the hold at P_max)"),
+                     (pb, "negative unloading slope (unloading depths mirrored about h_max)")):
+        pr = subprocess.run([ANALYZE, pth], capture_output=True, text=True)
+        msg = (pr.stderr.strip() or pr.stdout.strip()).splitlines()
+        out8.append((lab, os.path.relpath(pth, docdir), pr.returncode,
+                     msg[-1] if msg else "(no output)"))
+    for lab, rel_, rc, msg in out8:
+        md.append(f"- {lab}: `spall-analyze {rel_}` exits with status {rc}:\n\n"
+                  f"  ```\n  {msg}\n  ```\n")
+    refused = [(nm, P[nm]["error"]) for nm in cases if P[nm]["error"]]
+    if refused:
+        md.append("Runs of this validation whose summary.json carries `analysis_error` (no E, H "
+                  "printed for them):\n")
+        for nm, e in refused:
+            md.append(f"- `{nm}`: \"{e}\"")
+        md.append("")
+    else:
+        md.append("No run of this validation was refused (no `analysis_error` in any "
+                  "summary.json).\n")
+    case8 = dict(out=out8, refused=refused)
+
+    md.append("## All runs\n")
+    md.append("Table: `validation/all_runs.csv`.\n")
+    md.append(md_table(["case", "P_max mN", "por %", "seed", "lambda", "sched", "particles",
+                        "h_max", "h_f", "h_c", "S", "E_r", "E_s", "E_s rigid", "H", "broken", "error",
+                        "wall s"], allrows))
+    text = "\n".join(md) + "\n"
+    facts = dict(case1=case1, case2=case2, case3=case3, case4=case4, case5=case5, case6=case6,
+                 case7=case7, case8=case8, total_wall=total_wall)
+    text = text.replace("%CASE6_TEXT%", case6_text(facts)).replace("%CASE7_TEXT%",
+                                                                    case7_text(facts))
+    with open(os.path.join(docdir, "validation.md"), "w") as f:
+        f.write(text)
+    with open(os.path.join(figdir, "facts.json"), "w") as f:
+        json.dump(facts, f, indent=1, default=str)
+    return facts
+
+
+def case6_text(F):
+    c3 = F["case3"]
+    E = [r[7] for r in c3["rows"] if r[7] is not None]
+    H = [r[8] for r in c3["rows"] if r[8] is not None]
+    if not E:
+        return "No run of the porosity series could be analysed, so no comparison is possible."
+    inE = sum(62 <= e <= 100 for e in E)
+    inH = sum(4.1 <= h <= 11.4 for h in H)
+    inEexp = sum(13.4 <= e <= 157 for e in E)
+    inHexp = sum(1.8 <= h <= 10.4 for h in H)
+    s = (f"Of the {len(E)} analysable porosities, {inE} E_s values fall in the thesis model's "
+         f"62-100 GPa and {inEexp} in the experimental 13.4-157 GPa; {inH} H values fall in the "
+         f"thesis's 4.1-11.4 GPa and {inHexp} in the experimental 1.8-10.4 GPa. "
+         f"Here E (cmp) spans {min(E):.3g}-{max(E):.3g} GPa "
+         f"(ratio to the thesis range's ends {min(E) / 62:.2g}-{max(E) / 100:.2g}) and H spans "
+         f"{min(H):.3g}-{max(H):.3g} GPa ({min(H) / 4.1:.2g}-{max(H) / 11.4:.2g}). "
+         )
+    Er = [r[6] for r in c3["rows"] if r[6] is not None]
+    br = [r[11] for r in c3["rows"]]
+    if Er:
+        s += (f"The reduced modulus E_r, which needs no indenter modulus, spans "
+              f"{min(Er):.3g}-{max(Er):.3g} GPa. ")
+    s += ("Why they differ: (1) with lambda = atomic the bond lattice is ~600 times stiffer than "
+          "YSZ (case 1), so the whole compliance is the Hertz overlap at the particle contacts "
+          "and E_r approaches the sapphire's own limit (377 GPa), where E_s is ill-conditioned "
+          "(a small change of E_r moves E_s a lot; a rigid indenter gives the lower values "
+          "in the tables); "
+          f"(2) broken bonds in the porosity series: {', '.join(str(b) for b in br)}"
+          + (" — the response is an elastic contact, so H = P_max/A is a mean contact pressure, "
+             "which grows with load like P^(1/3) for Hertz, not a plastic hardness"
+             if max(br) < 10 else "") + "; random deletion "
+          "keeps a connected bond network, the thesis's own explanation of its overestimated "
+          "H (6.3.1); (3) the area formula: the default exact cap (eq. 5.7) — eq. 5.11 as "
+          "printed halves A and would raise E by sqrt(2) and H by 2, further from the table; "
+          "(4) the block here is smaller than the thesis's 100k particles (sides and bottom "
+          "fixed within ~1.5 indenter radii) and one seed per porosity. The thesis does not "
+          "state its lambda, time step count or schedule, so these runs test the model as "
+          "specified in MODEL.md; they do not reproduce Table 6.1, and nothing was calibrated.")
+    return s
+
+
+def case7_text(F):
+    c = F["case7"]
+    rows = c["rows"]
+    s = (f"Bond scales (a = 116 nm): lambda = atomic gives k0 = {c['k_at']:.3g} N/m, "
+         f"sigma* = {c['s_at'] * 1e-9:.3g} GPa, delta = {c['d_at'] * 1e9:.3g} nm (a bond breaks at "
+         f"{c['d_at'] / A_LAT * 100:.2g} % strain); lambda = pair distance gives, for a face "
+         f"bond, k0 = {c['k_pa']:.3g} N/m, sigma* = {c['s_pa'] * 1e-9:.3g} GPa, delta = "
+         f"{c['d_pa'] * 1e9:.3g} nm ({c['d_pa'] / A_LAT * 100:.2g} % strain). ")
+    ea, ep = rows[0][3], rows[1][3]  # E (cmp)
+    ha, hp = rows[0][4], rows[1][4]
+
+    def dist(x, lo, hi):
+        if x is None:
+            return float("inf")
+        return 0.0 if lo <= x <= hi else min(abs(math.log(x / lo)), abs(math.log(x / hi)))
+
+    da = dist(ea, 62, 100) + dist(ha, 4.1, 11.4)
+    dp = dist(ep, 62, 100) + dist(hp, 4.1, 11.4)
+    better = "atomic" if da < dp else "pair distance"
+    s += (f"E_s / H: atomic {fmt(ea)} / {fmt(ha)} GPa, pair distance {fmt(ep)} / {fmt(hp)} GPa. "
+          f"Measured in log distance to the thesis's ranges, **lambda = {better}** is closer "
+          f"(atomic {da:.2f}, pair distance {dp:.2f}; 0 = inside both ranges). ")
+    oa, op_ = c["onset"].get("seed_1_5mN_p15"), c["onset"].get("lambda_pair_5mN_p15")
+    s += (f"First broken bond at an applied load of {fmt(oa)} mN (atomic) and {fmt(op_)} mN "
+          "(pair distance), against the thesis's pop-ins from about 2 mN and fracture near 5 mN."
+          " No calibration was applied.")
+    return s
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
+    ap.add_argument("--quick", action="store_true", help="tiny debug version")
+    ap.add_argument("--jobs", type=int, default=2, help="runs at a time (each --threads 1)")
+    ap.add_argument("--reuse", action="store_true",
+                    help="keep runs whose summary.json exists (report only)")
+    ap.add_argument("--no-build", action="store_true", help="skip the cmake build")
+    args = ap.parse_args()
+    cfg = QUICK if args.quick else FULL
+    os.chdir(ROOT)
+    t0 = time.time()
+    if not args.no_build:
+        print("building spall-nanoindent, spall-analyze ...", flush=True)
+        build()
+    cases = define_cases(cfg)
+    print(f"{len(cases)} runs, {args.jobs} at a time, into {cfg['out']}/", flush=True)
+    t_runs = time.time()
+    walls = run_all(cases, args.jobs, args.reuse)
+    res = load_results(cases)
+    total = time.time() - t0
+    timing_path = os.path.join(ROOT, cfg["out"], "timing.json")
+    if args.reuse and os.path.exists(timing_path):
+        with open(timing_path) as f:
+            old = json.load(f)  # earlier invocation's wall time plus the runs added now
+        new = {k: v for k, v in walls.items() if v is not None}
+        runs = dict(old.get("runs", {}))
+        runs.update(new)
+        total = old["total_wall_s"] + (time.time() - t_runs if new else 0)
+        with open(timing_path, "w") as f:
+            json.dump({"total_wall_s": total, "runs": runs}, f, indent=1)
+    else:
+        with open(timing_path, "w") as f:
+            json.dump({"total_wall_s": total, "runs": walls}, f, indent=1)
+    report(cfg, cases, res, walls, total, args)
+    print(f"done in {(time.time() - t0) / 60:.1f} min; report {cfg['docs']}/validation.md")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
