@@ -21,10 +21,10 @@ namespace spall {
 inline double sinZeroToPi(double x) {
   const double y = std::min(x, 3.141592653589793 - x), y2 = y * y;
   // c_k = (-1)^k / (2k+1)!, summed by Estrin's scheme in z = y^2 (short dependency chains).
-  constexpr double c0 = 1.0, c1 = -1.0 / 6.0, c2 = 1.0 / 120.0, c3 = -1.0 / 5040.0, c4 = 1.0 / 362880.0,
-                   c5 = -1.0 / 39916800.0, c6 = 1.0 / 6227020800.0, c7 = -1.0 / 1307674368000.0,
-                   c8 = 1.0 / 355687428096000.0, c9 = -1.0 / 121645100408832000.0,
-                   c10 = 1.0 / 51090942171709440000.0;
+  constexpr double c0 = 1.0, c1 = -1.0 / 6.0, c2 = 1.0 / 120.0, c3 = -1.0 / 5040.0,
+                   c4 = 1.0 / 362880.0, c5 = -1.0 / 39916800.0, c6 = 1.0 / 6227020800.0,
+                   c7 = -1.0 / 1307674368000.0, c8 = 1.0 / 355687428096000.0,
+                   c9 = -1.0 / 121645100408832000.0, c10 = 1.0 / 51090942171709440000.0;
   const double z = y2, z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
   const double r0 = (c0 + c1 * z) + (c2 + c3 * z) * z2, r1 = (c4 + c5 * z) + (c6 + c7 * z) * z2;
   const double r2 = (c8 + c9 * z) + c10 * z2;
@@ -32,17 +32,18 @@ inline double sinZeroToPi(double x) {
 }
 
 struct BondLaw {
-  double aSigma;                 // A_B sigma* [N]
-  double delta;                  // rupture stretch [m]
-  double k0;                     // initial / compression stiffness [N/m]
+  double aSigma; // A_B sigma* [N]
+  double delta;  // rupture stretch [m]
+  double k0;     // initial / compression stiffness [N/m]
   // Signed magnitude along i->j (> 0 attracts). Branch-free selects: whether a bond is stretched
   // or compressed is a coin flip per bond, and mispredicted branches dominated the bond loop.
   double force(double u) const {
-    const double tension = aSigma * sinZeroToPi(3.141592653589793 / delta * std::clamp(u, 0.0, delta));
+    const double tension =
+        aSigma * sinZeroToPi(3.141592653589793 / delta * std::clamp(u, 0.0, delta));
     const double f = u <= delta ? tension : 0.0; // eq. 4.14; past delta: never repulsive
     return u < 0 ? k0 * u : f;                   // linear compression branch (MODEL §3)
   }
-  double energy(double u) const; // stored energy
+  double energy(double u) const;                                                  // stored energy
   double ruptureEnergy() const { return 2 * aSigma * delta / 3.141592653589793; } // eq. 4.10
 };
 
