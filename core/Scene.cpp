@@ -1,8 +1,6 @@
 #include "core/Scene.hpp"
 #include "core/Error.hpp"
 #include <algorithm>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 namespace spall {
 
@@ -37,8 +35,13 @@ void Scene::setup() {
     if (auto* fe = dynamic_cast<ForceEngine*>(e.get())) forceEngines_.push_back(fe);
   }
   // The user writes the thesis's order; stages make it unambiguous (stable within a stage).
+  // Within AfterStep, force engines' commits (bond rupture) come before controllers, so what a
+  // controller records in a step already includes that step's ruptures.
+  auto order = [](Engine* e) {
+    return 2 * static_cast<int>(e->stage()) + (dynamic_cast<ForceEngine*>(e) ? 0 : 1);
+  };
   std::stable_sort(stepOrder_.begin(), stepOrder_.end(),
-                   [](Engine* a, Engine* b) { return a->stage() < b->stage(); });
+                   [&](Engine* a, Engine* b) { return order(a) < order(b); });
   std::stable_sort(forceEngines_.begin(), forceEngines_.end(),
                    [](auto* a, auto* b) { return a->forceStage() < b->forceStage(); });
   const auto integrators = std::count_if(stepOrder_.begin(), stepOrder_.end(),
@@ -72,10 +75,7 @@ void Scene::finish() {
 }
 
 void Scene::evaluateForces(const State& s, std::vector<Vec3>& f) {
-  f.resize(bodies.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, f.size(), 4096), [&](const auto& r) {
-    for (std::size_t k = r.begin(); k != r.end(); ++k) f[k].setZero();
-  });
+  f.assign(bodies.size(), Vec3::Zero());
   for (auto* e : forceEngines_) e->addForces(*this, s, f.data());
 }
 

@@ -142,11 +142,13 @@ void BondForce::reportSummary(const Scene& s, std::map<std::string, std::string>
   out["bonds_total"] = std::to_string(s.bonds.size());
   out["bonds_broken"] = std::to_string(broken_);
   out["bond_lambda"] = json::quote(lambda_ == Lambda::Atomic ? "atomic" : "pair_distance");
-  if (!laws_.empty()) {
-    out["bond_sigma_A_N"] = json::number(laws_[0].aSigma);
-    out["bond_delta_m"] = json::number(laws_[0].delta);
-    out["bond_k0_N_per_m"] = json::number(laws_[0].k0);
-  }
+  // One entry per distinct law (three with pair_distance: face, edge, corner bonds).
+  std::vector<std::string> laws;
+  for (const auto& l : laws_)
+    laws.push_back(json::object({{"sigma_A_N", json::number(l.aSigma)},
+                                 {"delta_m", json::number(l.delta)},
+                                 {"k0_N_per_m", json::number(l.k0)}}));
+  out["bond_laws"] = json::array(laws);
 }
 
 } // namespace spall

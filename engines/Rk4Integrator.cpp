@@ -16,13 +16,14 @@ void Rk4Integrator::step(Scene& s) {
     s.evaluateForces(State{xt_.data(), vt_.data(), t + c[k] * h}, f_);
     s.acceptEvaluation(w[k] * h / 6);
     if (k == 0) b.f = f_;
-    const double next = k < 3 ? c[k + 1] * h : 0;
+    const double next = k < 3 ? c[k + 1] * h : 0.0;
     parallelFor(
         n,
         [&](std::size_t i) {
           const Vec3 a = acceleration(f_[i], b.m[i], b.blocked[i]);
           dx_[i] += w[k] * vt_[i];
           dv_[i] += w[k] * a;
+          if (k == 3) return;              // no next stage
           xt_[i] = b.x[i] + next * vt_[i]; // uses this stage's velocity before it is replaced
           vt_[i] = b.v[i] + next * a;
         },

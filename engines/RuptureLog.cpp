@@ -1,15 +1,12 @@
 #include "engines/RuptureLog.hpp"
-#include "core/Error.hpp"
 #include "core/Scene.hpp"
 #include <cstdio>
 
 namespace spall {
 
 void RuptureLog::setup(Scene& s) {
-  path_ = s.outputDir + "/ruptures.csv";
-  out_.open(path_ + ".part", std::ios::trunc);
-  if (!out_) throw ConfigError("cannot write '" + path_ + ".part'");
-  out_ << "step,time,bond,id_a,id_b,x,y,z,cause\n";
+  file_ = std::make_unique<AtomicFile>(s.outputDir + "/ruptures.csv");
+  file_->stream() << "step,time,bond,id_a,id_b,x,y,z,cause\n";
   written_ = s.ruptures.size();
 }
 
@@ -20,15 +17,13 @@ void RuptureLog::step(Scene& s) {
     std::snprintf(buf, sizeof buf, "%lld,%.17g,%zu,%lld,%lld,%.17g,%.17g,%.17g,",
                   static_cast<long long>(e.step), e.time, e.bond, static_cast<long long>(e.a),
                   static_cast<long long>(e.b), e.midpoint.x(), e.midpoint.y(), e.midpoint.z());
-    out_ << buf << e.cause << '\n';
+    file_->stream() << buf << e.cause << '\n';
   }
 }
 
 void RuptureLog::finish(Scene& s) {
   step(s);
-  out_.close();
-  if (!out_ || std::rename((path_ + ".part").c_str(), path_.c_str()) != 0)
-    throw ConfigError("failed to write '" + path_ + "'");
+  file_->commit();
 }
 
 } // namespace spall

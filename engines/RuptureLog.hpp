@@ -1,10 +1,10 @@
 #pragma once
 // Writes every committed bond rupture to ruptures.csv (step, time, bond, the two body ids,
 // midpoint, cause) as the run goes on.
+#include "core/AtomicFile.hpp"
 #include "core/Config.hpp"
-#include "core/CsvSeries.hpp"
 #include "core/Engine.hpp"
-#include <fstream>
+#include <memory>
 
 namespace spall {
 
@@ -17,8 +17,7 @@ public:
   void finish(Scene& s) override;
 
 private:
-  std::string path_;
-  std::ofstream out_;
+  std::unique_ptr<AtomicFile> file_;
   std::size_t written_ = 0;
 };
 

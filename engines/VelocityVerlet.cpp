@@ -21,6 +21,7 @@ void VelocityVerlet::step(Scene& s) {
       },
       2048);
   s.evaluateForces(State{b.x.data(), b.v.data(), s.time + h}, f_);
+  // The evaluation sees v_{n+1/2}, so weight h gives the midpoint rule: F.v_{n+1/2} h = F.dx.
   s.acceptEvaluation(h);
   parallelFor(
       b.size(),
