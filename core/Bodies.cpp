@@ -1,4 +1,5 @@
 #include "core/Bodies.hpp"
+#include "core/Error.hpp"
 
 namespace spall {
 
@@ -27,6 +28,21 @@ std::vector<Index> Bodies::tools() const {
   for (std::size_t k = 0; k < size(); ++k)
     if (group[k] != BodyGroup::Particle) t.push_back(static_cast<Index>(k));
   return t;
+}
+
+Index Bodies::unique(BodyGroup g, const std::string& user) const {
+  Index found = -1;
+  for (std::size_t k = 0; k < size(); ++k) {
+    if (group[k] != g) continue;
+    if (found >= 0)
+      throw ConfigError(user + ": the scene has several bodies of group " + groupName(g) +
+                        "; keep one");
+    found = static_cast<Index>(k);
+  }
+  if (found < 0)
+    throw ConfigError(user + ": the scene has no body of group " + groupName(g) +
+                      " (add a [sphere.NAME] with group = " + groupName(g) + ")");
+  return found;
 }
 
 } // namespace spall

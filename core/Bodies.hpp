@@ -1,6 +1,7 @@
 #pragma once
 // Structure-of-arrays storage for all spherical bodies (particles, indenter, projectile).
 #include "core/Types.hpp"
+#include <string>
 #include <vector>
 
 namespace spall {
@@ -29,6 +30,8 @@ struct Bodies {
   void reserve(std::size_t n);
   // Indices of bodies that are not microstructure particles (indenter, projectile, ...).
   std::vector<Index> tools() const;
+  // The one body of group g; ConfigError naming `user` if there is none or more than one.
+  Index unique(BodyGroup g, const std::string& user) const;
 };
 
 } // namespace spall

@@ -19,18 +19,14 @@ void ImpactRecorder::setup(Scene& s) {
   hertz_ = s.find<HertzLaw>();
   if (!hertz_) throw ConfigError(label() + " needs hertz_law in engines.list (the contact force)");
   const Bodies& b = s.bodies;
-  std::size_t found = 0;
+  projectile_ = b.unique(BodyGroup::Projectile, label());
   surface_ = -std::numeric_limits<double>::infinity();
   bottom_ = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < b.size(); ++k) {
-    if (b.group[k] == BodyGroup::Projectile) projectile_ = static_cast<Index>(k), ++found;
     if (b.group[k] != BodyGroup::Particle) continue;
     surface_ = std::max(surface_, b.x[k].z() + b.r[k]);
     bottom_ = std::min(bottom_, b.x[k].z() - b.r[k]);
   }
-  if (found != 1)
-    throw ConfigError(label() + " needs exactly one body of group projectile, found " +
-                      std::to_string(found));
   if (!std::isfinite(surface_)) throw ConfigError(label() + ": the scene has no particles");
   touch_ = touchLevel(s);
   impactPoint_ = b.x[projectile_];

@@ -36,7 +36,7 @@ IndenterController::IndenterController(Params& p)
 }
 
 void IndenterController::setup(Scene& s) {
-  ind_ = uniqueIndenter(s, label());
+  ind_ = s.bodies.unique(BodyGroup::Indenter, label());
   hertz_ = s.find<HertzLaw>();
   if (!hertz_)
     throw ConfigError(label() + " measures the contact force: add hertz_law to engines.list");

@@ -7,20 +7,6 @@
 
 namespace spall {
 
-Index uniqueIndenter(const Scene& s, const std::string& engine) {
-  Index found = -1;
-  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
-    if (s.bodies.group[k] != BodyGroup::Indenter) continue;
-    if (found >= 0)
-      throw ConfigError(engine + ": the scene has several bodies of group indenter; keep one");
-    found = static_cast<Index>(k);
-  }
-  if (found < 0)
-    throw ConfigError(engine + ": the scene has no body of group indenter (add a [sphere.NAME] "
-                               "with group = indenter)");
-  return found;
-}
-
 double LoadSchedule::load(double t) const {
   if (t <= 0) return 0;
   const double step = ramp + hold;
@@ -69,7 +55,7 @@ IndenterLoad::IndenterLoad(Params& p) {
 }
 
 void IndenterLoad::setup(Scene& s) {
-  indenter_ = uniqueIndenter(s, label());
+  indenter_ = s.bodies.unique(BodyGroup::Indenter, label());
 }
 
 void IndenterLoad::addForces(const Scene& s, const State& st, Vec3* f) {

@@ -12,9 +12,6 @@
 
 namespace spall {
 
-// The unique body of group indenter; ConfigError naming `engine` if there is none or several.
-Index uniqueIndenter(const Scene& s, const std::string& engine);
-
 struct LoadSchedule {
   double pMax = 0;          // [N]
   int increments = 1;       // loading steps

@@ -109,7 +109,7 @@ int run(int argc, char** argv) {
               scene.stopRequested() ? scene.stopReason().c_str() : "completed");
   try {
     if (!ctrl) throw op::AnalysisError("no indenter_controller in engines.list, so no ph.csv");
-    takeMaterials(scene, uniqueIndenter(scene, "analysis"), opts);
+    takeMaterials(scene, scene.bodies.unique(BodyGroup::Indenter, "analysis"), opts);
     const op::OliverPharrResult r =
         op::analyze(op::readPhCsv(runner.outputDir() + "/ph.csv"), opts);
     // MODEL §9: h_f is the depth where contact is lost; without a loss, the analysis's h_f
