@@ -47,16 +47,15 @@ LAMBDA_ATOMIC = 0.52e-9
 GAMMA = 1.4
 
 # ---------------------------------------------------------------- sizes and schedules
-# Full validation: lattice sites (nx = ny, nz) and the base load schedule (the scene's current
-# defaults, passed explicitly). SCHEDULE_FACTOR scales all durations.
-# 13 x 13 x 8 sites and half the scene's current default schedule: sized so that the 17 runs
-# take about 25 min on 2 cores (the default 21 x 21 x 12 block costs 6.2 ms per step single-
-# threaded, 13 x 13 x 8 costs 1.3 ms; dt = 0.19 ps). Case 5's x2 run is the scene's default
-# schedule (2 ns ramps and holds, 4 ns at P_max, 42 ns in all).
-FULL = dict(nxy=13, nz=8, ramp=1e-9, hold=1e-9, max_hold=2e-9, increments=5, unload=5,
-            out="out/validation", docs="docs")
+# Full validation: lattice sites (nx = ny, nz), the base load schedule (the nanoindentation
+# scene's default, passed explicitly; factor scales all durations) and the RK4 time step as a
+# fraction of dt_crit. 13 x 13 x 8 sites: 1.3 ms per RK4 step single-threaded (dt = 0.34 ps at
+# dt_safety 0.9). dt_safety 0.9 instead of the engine's 0.5 halves the cost; case 5 checks that
+# it leaves E and H unchanged (one run at 0.5).
+FULL = dict(nxy=13, nz=8, ramp=1.6e-9, hold=2.4e-9, max_hold=4e-9, increments=4, unload=8,
+            dt_safety=0.9, out="out/validation", docs="docs")
 QUICK = dict(nxy=7, nz=5, ramp=0.5e-9, hold=0.5e-9, max_hold=1e-9, increments=3, unload=3,
-             out="out/validation_quick", docs="out/validation_quick/docs")
+             dt_safety=0.9, out="out/validation_quick", docs="out/validation_quick/docs")
 
 THESIS_TABLE = [  # thesis Table 6.1: reference, E (GPa), H (GPa)
     ("This Study (thesis DEM)", "62 - 100", "4.1 - 11.4"),
@@ -71,7 +70,7 @@ THESIS_TABLE = [  # thesis Table 6.1: reference, E (GPa), H (GPa)
 ]
 
 
-def case_params(cfg, name, p_max, porosity, seed=1, lam="atomic", factor=1.0):
+def case_params(cfg, name, p_max, porosity, seed=1, lam="atomic", factor=1.0, dt_safety=None):
     """Every --set of one run: domain, microstructure, load schedule, analysis."""
     n, nz = cfg["nxy"], cfg["nz"]
     L, Lz = n * A_LAT, nz * A_LAT
@@ -89,6 +88,7 @@ def case_params(cfg, name, p_max, porosity, seed=1, lam="atomic", factor=1.0):
         "sphere.indenter.blocked": "x y",
         "engines.list": "boundary_conditions collider bond_force hertz_law indenter_load "
                         "local_damper rk4 indenter_controller rupture_log energy_tracker vtk_recorder",
+        "rk4.dt_safety": dt_safety or cfg["dt_safety"],
         "vtk_recorder.interval": 1000000000,  # one frame at step 0 only
         "energy_tracker.interval": 1000,
         "boundary_conditions.fix": "sides bottom",
@@ -137,6 +137,8 @@ def define_cases(cfg):
     # 5: schedule durations at 3 mN, 15 % (factor 1 is porosity_15_3mN)
     for f in (0.25, 0.5, 2.0):
         add(f"schedule_x{f:g}_3mN_p15", cost=f, p_max=3e-3, porosity=0.15, factor=f)
+    # 5b: the engine's default time step fraction on the same case (twice the steps)
+    add("dt_safety_0.5_3mN_p15", cost=1.8, p_max=3e-3, porosity=0.15, dt_safety=0.5)
     # 7: lambda = pair distance, same case as seed_1_5mN_p15
     add("lambda_pair_5mN_p15", p_max=5e-3, porosity=0.15, lam="pair_distance")
     # pair-distance bonds are ~200 times softer, so dt is ~17 times longer and these runs are
@@ -390,7 +392,8 @@ def report(cfg, cases, res, walls, total_wall, args):
               f"increments of {cfg['ramp'] * 1e9:g} + {cfg['hold'] * 1e9:g} ns: "
               f"{schedule_end(cfg) * 1e9:g} ns in all; local damping alpha = 0.7; "
               "Oliver-Pharr fit of unloading points with P >= 0.7 P_max, theta = 0.75, "
-              "exact cap area (eq. 5.7); lambda = atomic unless stated")
+              "exact cap area (eq. 5.7); lambda = atomic unless stated; RK4 with dt = "
+              f"{cfg['dt_safety']:g} dt_crit (the engine's default is 0.5; section 5 compares)")
     md.append(f"- Runs: {len(cases)}; total wall time of this validation: "
               f"{total_wall / 60:.1f} min (sum of the runs' own wall times "
               f"{sum(p['wall'] or 0 for p in P.values()) / 60:.1f} min)\n")
@@ -412,10 +415,11 @@ def report(cfg, cases, res, walls, total_wall, args):
         p = P[name]
         kw = res[name]["kw"]
         allrows.append([name, kw["p_max"] * 1e3, kw["porosity"] * 100, kw.get("seed", 1),
-                        kw.get("lam", "atomic"), kw.get("factor", 1.0), p["bodies"] - 1,
+                        kw.get("lam", "atomic"), kw.get("factor", 1.0),
+                        kw.get("dt_safety", cfg["dt_safety"]), p["bodies"] - 1,
                         p["h_max"], p["h_f"], p["h_c"], p["S"], p["E_r"], p["E_s"],
                         p["Es_rigid"], p["H"], p["broken"], p["error"] or "", p["wall"]])
-    hdr_all = ["case", "P_max_mN", "porosity_pct", "seed", "lambda", "schedule_factor",
+    hdr_all = ["case", "P_max_mN", "porosity_pct", "seed", "lambda", "schedule_factor", "dt_safety",
                "particles", "h_max_nm", "h_f_nm", "h_c_nm", "S_N_per_m", "E_r_GPa", "E_s_GPa",
                "E_s_rigid_indenter_GPa", "H_GPa", "broken_bonds", "analysis_error", "wall_s"]
     write_csv(os.path.join(figdir, "all_runs.csv"), hdr_all, allrows)
@@ -773,14 +777,25 @@ def report(cfg, cases, res, walls, total_wall, args):
         short.append(f"x{f_:g}: E {fmt(change(ref['E_cmp'], q['E_cmp']), 2)} %, H "
                      f"{fmt(change(ref['H'], q['H']), 2)} %, h_max "
                      f"{fmt(change(ref['h_max'], q['h_max']), 2)} %")
-    md.append("Relative to the longest schedule (x2, the scene's current default durations), "
+    md.append("Relative to the longest schedule (x2), "
               "the shorter ones differ by: " + "; ".join(short) + ". A short schedule (the "
               "thesis's fixed step count whatever the load, 6.2.1) lets the indenter lag and "
               "overshoot, which moves h_max and the unloading slope. Recommendation for the "
               "default: " + (f"ramps and holds of at least {cfg['ramp'] * rec * 1e9:g} ns per "
-                             f"increment (x{rec:g}); the scene's 2 ns / 2 ns / 4 ns (x2) is on "
-                             "the safe side." if rec is not None else
+                             f"increment (x{rec:g}); the scene's default is x1." if rec is not
+                             None else
                              "longer than x2; not established by these runs.") + "\n")
+    a, b = P["porosity_15_3mN"], P["dt_safety_0.5_3mN_p15"]
+    dtc = dict(E=change(b["E_cmp"], a["E_cmp"]), Er=change(b["E_r"], a["E_r"]),
+               H=change(b["H"], a["H"]))
+    md.append(f"Time step: the same x1 case with the engine's default dt = 0.5 dt_crit instead of "
+              f"{cfg['dt_safety']:g} dt_crit (twice the steps): E_s {fmt(b['E_cmp'])} vs "
+              f"{fmt(a['E_cmp'])} GPa ({fmt(dtc['E'], 2)} %), E_r {fmt(dtc['Er'], 2)} %, H "
+              f"{fmt(b['H'])} vs {fmt(a['H'])} GPa ({fmt(dtc['H'], 2)} %), h_max "
+              f"{fmt(b['h_max'])} vs {fmt(a['h_max'])} nm. RK4 is stable to 2.83 / omega_max "
+              "and dt_crit = 2 / omega_bound uses a Gershgorin upper bound of omega_max, so "
+              "0.9 dt_crit is inside the stable range; its extra numerical damping acts on the "
+              "lattice's highest modes, not on the nanosecond indentation response.\n")
     md.append(f"E_s with the sapphire indenter amplifies changes of E_r when E_r is near the "
               f"sapphire's limit (377 GPa); at x1 -> x2 E_r itself changes by "
               f"{fmt(c12['Er'], 2)} % and H by {fmt(c12['H'], 2)} %.\n")
@@ -951,7 +966,8 @@ def report(cfg, cases, res, walls, total_wall, args):
 
     md.append("## All runs\n")
     md.append("Table: `validation/all_runs.csv`.\n")
-    md.append(md_table(["case", "P_max mN", "por %", "seed", "lambda", "sched", "particles",
+    md.append(md_table(["case", "P_max mN", "por %", "seed", "lambda", "sched", "dt/dt_crit",
+                        "particles",
                         "h_max", "h_f", "h_c", "S", "E_r", "E_s", "E_s rigid", "H", "broken", "error",
                         "wall s"], allrows))
     text = "\n".join(md) + "\n"
