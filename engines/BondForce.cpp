@@ -74,7 +74,7 @@ void BondForce::addForces(const Scene& s, const State& st, Vec3* f) {
         const Vec3 d = x[bj[k]] - x[bi[k]];
         const double len = d.norm();
         const double fm = laws[lawOf[k]].force(len - b0[k]); // eq. 4.7: u = |xj - xi| - b0
-        out[k] = (intact[k] ? fm / len : 0.0) * d;
+        out[k] = (intact[k] * fm / len) * d; // a broken bond: 0 x F (branch-free, exact)
       },
       4096);
   // Fixed-order gather per body: independent of the thread count.

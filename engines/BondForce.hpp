@@ -35,13 +35,14 @@ struct BondLaw {
   double aSigma; // A_B sigma* [N]
   double delta;  // rupture stretch [m]
   double k0;     // initial / compression stiffness [N/m]
-  // Signed magnitude along i->j (> 0 attracts). Branch-free selects: whether a bond is stretched
-  // or compressed is a coin flip per bond, and mispredicted branches dominated the bond loop.
+  // Signed magnitude along i->j (> 0 attracts). Whether a bond is stretched or compressed is a
+  // coin flip per bond, so the branches are blended with 0/1 weights (exact: 1 x = x, 0 x = 0):
+  // g++ turns `?:` on doubles into jumps, and their mispredictions dominated the bond loop.
   double force(double u) const {
     const double tension =
         aSigma * sinZeroToPi(3.141592653589793 / delta * std::clamp(u, 0.0, delta));
-    const double f = u <= delta ? tension : 0.0; // eq. 4.14; past delta: never repulsive
-    return u < 0 ? k0 * u : f;                   // linear compression branch (MODEL §3)
+    const double stretched = u >= 0, intact = u <= delta; // eq. 4.14: past delta, no force
+    return stretched * intact * tension + (1 - stretched) * (k0 * u); // compression (MODEL §3)
   }
   double energy(double u) const;                                                  // stored energy
   double ruptureEnergy() const { return 2 * aSigma * delta / 3.141592653589793; } // eq. 4.10
