@@ -3,6 +3,7 @@
 #include "core/Parallel.hpp"
 #include "core/Scene.hpp"
 #include "engines/Collider.hpp"
+#include <algorithm>
 #include <cmath>
 
 namespace spall {
@@ -28,23 +29,42 @@ double HertzLaw::eStar(const Scene& s, std::size_t p) const {
   return eStarTable_[mat[s.contacts.i[p]] * nMat_ + mat[s.contacts.j[p]]];
 }
 
-Vec3 HertzLaw::pairForce(const Scene& s, const Vec3* x, std::size_t p) const {
-  const Index i = s.contacts.i[p], j = s.contacts.j[p];
-  const Vec3 d = x[j] - x[i];
-  const double dist = d.norm(), ri = s.bodies.r[i], rj = s.bodies.r[j];
-  const double overlap = ri + rj - dist;
-  if (overlap <= 0) return Vec3::Zero();
+HertzLaw::PairLaw HertzLaw::pairLaw(const Scene& s, std::size_t p) const {
+  const double ri = s.bodies.r[s.contacts.i[p]], rj = s.bodies.r[s.contacts.j[p]];
   const double rStar = ri * rj / (ri + rj);
-  const double f =
-      4.0 / 3.0 * eStar(s, p) * std::sqrt(rStar) * overlap * std::sqrt(overlap); // eq. 4.6
-  return (-f / dist) * d;
+  return {ri + rj, 4.0 / 3.0 * eStar(s, p) * std::sqrt(rStar)}; // eq. 4.6
+}
+
+namespace {
+// Force on i of a pair with centre offset d = x_j - x_i. The overlap is clamped, not branched:
+// in a lattice about half the candidate pairs overlap, at random.
+inline Vec3 hertzForce(const Vec3& d, double reach, double coef) {
+  const double dist = d.norm(), overlap = std::max(reach - dist, 0.0);
+  return (-coef * overlap * std::sqrt(overlap) / dist) * d;
+}
+} // namespace
+
+Vec3 HertzLaw::pairForce(const Scene& s, const Vec3* x, std::size_t p) const {
+  const auto [reach, coef] = pairLaw(s, p);
+  return hertzForce(x[s.contacts.j[p]] - x[s.contacts.i[p]], reach, coef);
 }
 
 void HertzLaw::addForces(const Scene& s, const State& st, Vec3* f) {
   const auto& c = s.contacts;
+  if (lawsOfRebuild_ != c.rebuilds || pairLaws_.size() != c.size()) {
+    pairLaws_.resize(c.size());
+    parallelFor(
+        c.size(), [&](std::size_t p) { pairLaws_[p] = pairLaw(s, p); }, 4096);
+    lawsOfRebuild_ = c.rebuilds;
+  }
   pairForce_.resize(c.size());
   parallelFor(
-      c.size(), [&](std::size_t p) { pairForce_[p] = pairForce(s, st.x, p); }, 4096);
+      c.size(),
+      [&](std::size_t p) {
+        const PairLaw& l = pairLaws_[p];
+        pairForce_[p] = hertzForce(st.x[c.j[p]] - st.x[c.i[p]], l.reach, l.coef);
+      },
+      4096);
   parallelFor(
       s.bodies.size(),
       [&](std::size_t n) {

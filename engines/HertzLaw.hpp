@@ -22,12 +22,19 @@ public:
   std::size_t contactsOf(const Scene& s, Index body) const;
 
 private:
+  struct PairLaw {
+    double reach; // r_i + r_j
+    double coef;  // 4/3 E* sqrt(R*)
+  };
+  PairLaw pairLaw(const Scene& s, std::size_t pair) const;
   Vec3 pairForce(const Scene& s, const Vec3* x, std::size_t pair) const; // on the pair's i
   double eStar(const Scene& s, std::size_t pair) const;
   double stiffnessOverlap_; // overlap / R* assumed for the time-step estimate
   std::size_t nMat_ = 0;
   std::vector<double> eStarTable_;
   std::vector<Vec3> pairForce_;
+  std::vector<PairLaw> pairLaws_;   // per candidate pair, for the collider rebuild below
+  std::int64_t lawsOfRebuild_ = -1; // Contacts::rebuilds when pairLaws_ was filled
 };
 
 } // namespace spall
