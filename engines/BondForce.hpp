@@ -41,8 +41,8 @@ struct BondLaw {
   double force(double u) const {
     const double tension =
         aSigma * sinZeroToPi(3.141592653589793 / delta * std::clamp(u, 0.0, delta));
-    const double stretched = u >= 0, intact = u <= delta; // eq. 4.14: past delta, no force
-    return stretched * intact * tension + (1 - stretched) * (k0 * u); // compression (MODEL §3)
+    const double stretched = u >= 0, holds = u <= delta; // eq. 4.14: past delta, no force
+    return stretched * holds * tension + (1 - stretched) * (k0 * u); // compression (MODEL §3)
   }
   double energy(double u) const;                                                  // stored energy
   double ruptureEnergy() const { return 2 * aSigma * delta / 3.141592653589793; } // eq. 4.10
