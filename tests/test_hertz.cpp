@@ -4,6 +4,7 @@
 //   max overlap d_m = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5),  F_max = 4/3 E* sqrt(R*) d_m^(3/2)
 // with m* = m/2, R* = R/2, 1/E* = 2 (1 - nu^2)/E, v the approach speed.
 #include "TestScene.hpp"
+#include "engines/Collider.hpp"
 #include "engines/HertzLaw.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -65,4 +66,53 @@ dt = %.17g
   CHECK(duration == Approx(tc).epsilon(0.01)); // issue: within 1 %
   CHECK(rebound == Approx(v).epsilon(0.005));  // elastic: rebound speed = impact speed
   CHECK(peak == Approx(fMax).epsilon(0.001));  // 4000 steps per contact resolve the peak
+}
+
+TEST_CASE("Hertz per-pair constants follow the collider when the candidate pairs change") {
+  // One pair before and one after a rebuild (same list size), of different radii and materials:
+  // each force must match eq. 4.6 for its own pair, not the cached constants of the other.
+  auto s = test::sceneFromIni(R"(
+[material.0]
+E = 200e9
+nu = 0.25
+[material.1]
+E = 345e9
+nu = 0.29
+[sphere.a]
+radius = 1e-6
+position = 0 0 0
+[sphere.b]
+material = 1
+radius = 0.5e-6
+position = 1.49e-6 0 0
+[sphere.c]
+radius = 2e-6
+position = -10e-6 0 0
+[engines]
+list = collider hertz_law rk4
+)");
+  auto* hertz = s->find<HertzLaw>();
+  auto* collider = s->find<Collider>();
+  Bodies& b = s->bodies;
+  auto forceOnA = [&] {
+    std::vector<Vec3> f(b.size(), Vec3::Zero());
+    hertz->addForces(*s, State{b.x.data(), b.v.data(), s->time}, f.data());
+    return f[0];
+  };
+  auto closedForm = [](double r1, double r2, double e1, double nu1, double e2, double nu2,
+                       double overlap) {
+    const double eStar = 1 / ((1 - nu1 * nu1) / e1 + (1 - nu2 * nu2) / e2);
+    return 4.0 / 3.0 * eStar * std::sqrt(r1 * r2 / (r1 + r2)) * std::pow(overlap, 1.5);
+  };
+  REQUIRE(s->contacts.size() == 1);
+  const Vec3 fab = forceOnA();
+  CHECK(fab.x() == Approx(-closedForm(1e-6, 0.5e-6, 200e9, 0.25, 345e9, 0.29, 1e-8)));
+  // b leaves, c comes into contact with a on the other side.
+  b.x[1] = Vec3(30e-6, 0, 0);
+  b.x[2] = Vec3(-2.98e-6, 0, 0);
+  collider->rebuild(*s);
+  REQUIRE(s->contacts.size() == 1);
+  const Vec3 fac = forceOnA();
+  CHECK(fac.x() == Approx(closedForm(1e-6, 2e-6, 200e9, 0.25, 200e9, 0.25, 2e-8)));
+  CHECK(fac.x() == Approx(hertz->contactForceOn(*s, 0).x()).epsilon(1e-12));
 }
