@@ -113,13 +113,12 @@ int run(int argc, char** argv) {
     const op::OliverPharrResult r =
         op::analyze(op::readPhCsv(runner.outputDir() + "/ph.csv"), opts);
     // MODEL §9: h_f is the depth where contact is lost; without a loss, the analysis's h_f
-    // (depth where the load first returns to zero).
+    // (the first zero reaction, or zero load, after the peak).
     const double hf = ctrl->finalDepth().value_or(r.hf);
     extra["P_max_N"] = json::number(r.Pmax);
     extra["h_max_m"] = json::number(r.hmax);
     extra["h_f_m"] = json::number(hf);
-    extra["h_f_source"] =
-        json::quote(ctrl->finalDepth() ? "contact loss" : "first zero-load point");
+    extra["h_f_source"] = json::quote(ctrl->finalDepth() ? "contact loss" : r.hfSource);
     extra["S_N_per_m"] = json::number(r.S);
     extra["h_c_m"] = json::number(r.hc);
     extra["A_m2"] = json::number(r.A);

@@ -199,7 +199,7 @@ TEST_CASE("a creeping hold at P_max is not part of the unloading fit", "[oliver-
 
 TEST_CASE("final depth h_f", "[oliver-pharr]") {
   const double Pmax = 1e-3, S0 = 1e5;
-  SECTION("where the load first returns to zero, not where the indenter flies off to") {
+  SECTION("without a reaction column: where the load first returns to zero, not further on") {
     auto c = linearUnloading(Pmax, S0, 0);
     const double h0 = c.h.back();
     c.t.push_back(c.t.back() + 1e-12);
@@ -211,6 +211,24 @@ TEST_CASE("final depth h_f", "[oliver-pharr]") {
     const auto c = linearUnloading(Pmax, S0, 0.1 * Pmax);
     CHECK(analyze(c, OliverPharrOptions{}).hf == c.h.back());
   }
+  SECTION("with a reaction column: where contact is lost, after the load reached zero") {
+    // The indenter still presses at zero applied load and rises until the reaction vanishes.
+    auto c = linearUnloading(Pmax, S0, 0);
+    c.reaction = c.P;
+    const double h0 = c.h.back();
+    c.reaction.back() = 0.2 * Pmax;
+    for (int k = 1; k <= 2; ++k) {
+      c.t.push_back(c.t.back() + 1e-12);
+      c.P.push_back(0);
+      c.h.push_back(h0 - k * 1e-9);
+      c.reaction.push_back(k == 1 ? 0.1 * Pmax : 0);
+    }
+    const auto r = analyze(c, OliverPharrOptions{});
+    CHECK(r.hf == h0 - 2e-9);
+    CHECK(r.hfSource == "contact loss");
+    c.reaction.clear();
+    CHECK(analyze(c, OliverPharrOptions{}).hf == h0);
+  }
 }
 
 TEST_CASE("curves that cannot be analysed are refused with a reason", "[oliver-pharr]") {
@@ -220,7 +238,7 @@ TEST_CASE("curves that cannot be analysed are refused with a reason", "[oliver-p
   std::string why;
 
   SECTION("too few points") {
-    c = PhCurve{{0, 1}, {0, Pmax}, {0, 1e-8}};
+    c = PhCurve{{0, 1}, {0, Pmax}, {0, 1e-8}, {}};
     why = refusal(c);
     CHECK_THAT(why, Contains("too few points"));
   }
@@ -312,6 +330,9 @@ TEST_CASE("readPhCsv finds its columns by name", "[oliver-pharr][csv]") {
   CHECK(c.t == std::vector<double>{0, 1e-12, 2e-12});
   CHECK(c.P == std::vector<double>{0, 1.5e-4, 3e-4});
   CHECK(c.h == std::vector<double>{0, 2.5e-9, 4.0e-9});
+  CHECK(c.reaction.empty()); // no column named `reaction`
+  const TempFile g("reaction.csv", "time,load,reaction,depth\n0,0,0,0\n1e-12,1e-4,9e-5,1e-9\n");
+  CHECK(readPhCsv(g.path.string()).reaction == std::vector<double>{0, 9e-5});
 }
 
 TEST_CASE("readPhCsv refuses defective files with a reason", "[oliver-pharr][csv]") {

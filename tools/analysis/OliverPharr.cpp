@@ -41,12 +41,16 @@ void checkCurve(const PhCurve& c) {
   if (c.P.size() != n || c.h.size() != n)
     fail("columns differ in length: time " + std::to_string(n) + ", load " +
          std::to_string(c.P.size()) + ", depth " + std::to_string(c.h.size()));
+  if (!c.reaction.empty() && c.reaction.size() != n)
+    fail("columns differ in length: time " + std::to_string(n) + ", reaction " +
+         std::to_string(c.reaction.size()));
   if (n < 3) fail("too few points: " + std::to_string(n) + " (need at least 3)");
   for (std::size_t i = 0; i < n; ++i) {
     const auto where = " at point " + std::to_string(i + 1) + " of " + std::to_string(n);
     if (!std::isfinite(c.t[i])) fail("non-finite time" + where);
     if (!std::isfinite(c.P[i])) fail("non-finite load" + where);
     if (!std::isfinite(c.h[i])) fail("non-finite depth" + where);
+    if (!c.reaction.empty() && !std::isfinite(c.reaction[i])) fail("non-finite reaction" + where);
     if (i > 0 && c.t[i] < c.t[i - 1])
       fail("time is not monotone: it decreases" + where + " (" + num(c.t[i - 1]) + " s -> " +
            num(c.t[i]) + " s)");
@@ -108,11 +112,15 @@ OliverPharrResult analyze(const PhCurve& curve, const OliverPharrOptions& o) {
     fail("unloading slope S = " + num(r.S) +
          " N/m is not positive (the depth does not recover on unloading)");
 
-  // h_f: depth where the load first returns to zero (contact lost, MODEL.md section 9), else the
-  // last recorded depth.
+  // h_f: depth where contact is lost (MODEL.md section 9): the first zero reaction after the
+  // peak. The indenter still moves when the applied load reaches zero, so a curve without a
+  // reaction column falls back to the first zero-load point, else the last recorded depth.
+  const bool byReaction = curve.reaction.size() == n;
+  const auto& force = byReaction ? curve.reaction : P;
   std::size_t last = peak + 1;
-  while (last + 1 < n && P[last] > 0) ++last;
+  while (last + 1 < n && force[last] > 0) ++last;
   r.hf = h[last];
+  r.hfSource = byReaction ? "contact loss" : "first zero-load point";
 
   // Contact depth, thesis eqs. 5.8-5.10: h_c = h_max - theta P_max / S.
   r.hc = r.hmax - o.theta * r.Pmax / r.S;
@@ -174,9 +182,9 @@ PhCurve readPhCsv(const std::string& path) {
     fail("cannot read '" + path + "' (missing, empty or unreadable)");
 
   const auto header = splitCells(line);
-  const char* names[3] = {"time", "load", "depth"};
-  std::size_t column[3];
-  for (int k = 0; k < 3; ++k) {
+  const char* names[4] = {"time", "load", "depth", "reaction"}; // reaction is optional
+  std::size_t column[4];
+  for (int k = 0; k < 4; ++k) {
     column[k] = header.size();
     for (std::size_t j = 0; j < header.size(); ++j) {
       if (header[j] != names[k]) continue;
@@ -184,13 +192,14 @@ PhCurve readPhCsv(const std::string& path) {
         fail(path + ":1: column '" + names[k] + "' appears more than once in the header");
       column[k] = j;
     }
-    if (column[k] == header.size())
+    if (column[k] == header.size() && k < 3)
       fail(path + ":1: no column '" + names[k] + "' in the header '" + std::string(trim(line)) +
            "'");
   }
 
   PhCurve c;
-  std::vector<double>* out[3] = {&c.t, &c.P, &c.h};
+  std::vector<double>* out[4] = {&c.t, &c.P, &c.h, &c.reaction};
+  const int columns = column[3] == header.size() ? 3 : 4;
   for (std::size_t lineNo = 2; std::getline(in, line); ++lineNo) {
     if (trim(line).empty()) continue;
     const auto cells = splitCells(line);
@@ -198,7 +207,7 @@ PhCurve readPhCsv(const std::string& path) {
     if (cells.size() != header.size())
       fail(where + "row has " + std::to_string(cells.size()) + " cells, the header has " +
            std::to_string(header.size()));
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < columns; ++k) {
       const auto cell = cells[column[k]];
       double x = 0;
       const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);

@@ -17,6 +17,7 @@ public:
 // sample).
 struct PhCurve {
   std::vector<double> t, P, h;
+  std::vector<double> reaction; // contact force on the indenter, N; empty if not recorded
 };
 
 struct OliverPharrOptions {
@@ -35,7 +36,7 @@ struct OliverPharrOptions {
 struct OliverPharrResult {
   double Pmax = 0; // N
   double hmax = 0; // m, depth where unloading starts
-  double hf = 0;   // m, final depth
+  double hf = 0;   // m, final depth (see hfSource)
   double S = 0;    // N/m, unloading stiffness dP/dh
   double hc = 0;   // m, contact depth
   double A = 0;    // m^2, projected contact area
@@ -44,13 +45,15 @@ struct OliverPharrResult {
   double H = 0;    // Pa, hardness
   int nFit = 0;    // points in the stiffness fit
   std::string areaFormula;
+  std::string hfSource; // "contact loss" (first zero reaction) or "first zero-load point"
 };
 
 // Throws AnalysisError when the options are invalid or the curve cannot be analysed.
 OliverPharrResult analyze(const PhCurve& curve, const OliverPharrOptions& options);
 
-// Reads the columns `time`, `load` and `depth` (found by header name; other columns are ignored)
-// from a comma-separated file with one header line. Throws AnalysisError on any defect.
+// Reads the columns `time`, `load`, `depth` and, if present, `reaction` (found by header name;
+// other columns are ignored) from a comma-separated file with one header line. Throws
+// AnalysisError on any defect.
 PhCurve readPhCsv(const std::string& path);
 
 } // namespace spall::analysis

@@ -127,6 +127,7 @@ void printJson(const Cli& cli, const OliverPharrResult& r) {
   std::printf("  \"nFit\": %d,\n", r.nFit);
   std::printf("  \"area\": \"%s\",\n", exact ? "exact" : "printed");
   std::printf("  \"areaFormula\": %s,\n", jsonString(r.areaFormula).c_str());
+  std::printf("  \"hfSource\": %s,\n", jsonString(r.hfSource).c_str());
   const std::pair<const char*, double> inputs[] = {
       {"fitFraction", o.fitFraction},       {"theta", o.theta},
       {"indenterRadius", o.indenterRadius}, {"indenterE", o.indenterE},
@@ -149,7 +150,7 @@ void printTable(const Cli& cli, const OliverPharrResult& r) {
   std::printf("Oliver-Pharr analysis of %s (thesis 5.2)\n", cli.path.c_str());
   row("P_max", r.Pmax * 1e3, "mN", "");
   row("h_max", r.hmax * 1e9, "nm", "depth where unloading starts");
-  row("h_f", r.hf * 1e9, "nm", "final depth");
+  row("h_f", r.hf * 1e9, "nm", "final depth: " + r.hfSource);
   std::snprintf(buf, sizeof buf,
                 "least-squares line through %d unloading points with P >= %g P_max", r.nFit,
                 o.fitFraction);
