@@ -416,7 +416,7 @@ def report(cfg, cases, res, walls, total_wall, args):
         kw = res[name]["kw"]
         allrows.append([name, kw["p_max"] * 1e3, kw["porosity"] * 100, kw.get("seed", 1),
                         kw.get("lam", "atomic"), kw.get("factor", 1.0),
-                        kw.get("dt_safety", cfg["dt_safety"]), p["bodies"] - 1,
+                        cases[name]["params"]["rk4.dt_safety"], p["bodies"] - 1,
                         p["h_max"], p["h_f"], p["h_c"], p["S"], p["E_r"], p["E_s"],
                         p["Es_rigid"], p["H"], p["broken"], p["error"] or "", p["wall"]])
     hdr_all = ["case", "P_max_mN", "porosity_pct", "seed", "lambda", "schedule_factor", "dt_safety",

@@ -182,7 +182,8 @@ PhCurve readPhCsv(const std::string& path) {
     fail("cannot read '" + path + "' (missing, empty or unreadable)");
 
   const auto header = splitCells(line);
-  const char* names[4] = {"time", "load", "depth", "reaction"}; // reaction is optional
+  const char* names[4] = {"time", "load", "depth", "reaction"};
+  constexpr int required = 3; // reaction is optional
   std::size_t column[4];
   for (int k = 0; k < 4; ++k) {
     column[k] = header.size();
@@ -192,14 +193,14 @@ PhCurve readPhCsv(const std::string& path) {
         fail(path + ":1: column '" + names[k] + "' appears more than once in the header");
       column[k] = j;
     }
-    if (column[k] == header.size() && k < 3)
+    if (column[k] == header.size() && k < required)
       fail(path + ":1: no column '" + names[k] + "' in the header '" + std::string(trim(line)) +
            "'");
   }
 
   PhCurve c;
   std::vector<double>* out[4] = {&c.t, &c.P, &c.h, &c.reaction};
-  const int columns = column[3] == header.size() ? 3 : 4;
+  const int columns = column[required] == header.size() ? required : 4;
   for (std::size_t lineNo = 2; std::getline(in, line); ++lineNo) {
     if (trim(line).empty()) continue;
     const auto cells = splitCells(line);
