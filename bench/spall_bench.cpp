@@ -65,9 +65,10 @@ const char* integratorOf(Kind k) {
   return k == Kind::Verlet ? "velocity_verlet" : "rk4";
 }
 
+// Rupture stretch of a face bond under the default reading (pair distance, L = b0 = 2R).
 double ruptureStretch() {
   const Material m{};
-  return makeBondLaw(1.0, m.E, m.gamma, m.lambda).delta; // delta does not depend on the area
+  return bondLawFor(BondReading::PairDistance, 1.0, m, 2 * kRadius).delta; // area-independent
 }
 
 // Builds the block and the engine list (set up). Kind::Break stretches the block isotropically by

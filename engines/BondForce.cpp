@@ -18,37 +18,87 @@ double BondLaw::energy(double u) const {
   return ruptureEnergy();
 }
 
-BondLaw makeBondLaw(double area, double E, double gamma, double lambda) {
+BondLaw makeBondLaw(double area, double E, double gamma, double L) {
   BondLaw l;
-  const double sigma = std::sqrt(gamma * E / (2 * lambda)); // eq. 4.11
-  l.delta = std::sqrt(pi * pi * gamma * lambda / (2 * E));  // eq. 4.12
+  const double sigma = std::sqrt(gamma * E / (2 * L)); // eq. 4.11
+  l.delta = std::sqrt(pi * pi * gamma * L / (2 * E));  // eq. 4.12
   l.aSigma = area * sigma;
-  l.k0 = l.aSigma * pi / l.delta; // = A_B E / lambda (Hooke, eq. 4.9)
+  l.k0 = l.aSigma * pi / l.delta; // = A_B E / L (Hooke, eq. 4.9)
   return l;
 }
 
+BondLaw makeBondLawFromDelta(double area, double gamma, double delta) {
+  BondLaw l;
+  l.delta = delta;
+  l.aSigma = area * pi * gamma / (2 * delta); // eq. 4.10: A_B 2 sigma* delta / pi = A_B gamma
+  l.k0 = l.aSigma * pi / delta;               // the sine's own slope at u = 0
+  return l;
+}
+
+BondLaw bondLawFor(BondReading r, double area, const Material& m, double b0) {
+  switch (r) {
+  case BondReading::PairDistance:
+    return makeBondLaw(area, m.E, m.gamma, b0);
+  case BondReading::Atomic:
+    return makeBondLaw(area, m.E, m.gamma, m.lambda);
+  case BondReading::DeltaLiteral:
+    return makeBondLawFromDelta(area, m.gamma, m.lambda);
+  }
+  return {};
+}
+
+namespace {
+const char* readingName(BondReading r) {
+  switch (r) {
+  case BondReading::PairDistance:
+    return "pair_distance";
+  case BondReading::Atomic:
+    return "atomic";
+  case BondReading::DeltaLiteral:
+    return "delta_literal";
+  }
+  return "";
+}
+
+// Lattice class of a bond from b0 / (r_i + r_j): 1 face, sqrt 2 edge, sqrt 3 corner.
+const char* bondClass(double b0, double diameter) {
+  const double q = b0 * b0 / (diameter * diameter);
+  const long n = std::lround(q);
+  if (n >= 1 && n <= 3 && std::abs(q - n) < 1e-6)
+    return n == 1 ? "face" : n == 2 ? "edge" : "corner";
+  return "other";
+}
+} // namespace
+
 BondForce::BondForce(Params& p) {
-  const auto l = p.choice("lambda", "atomic", {"atomic", "pair_distance"},
-                          "length in sigma* and delta: the material's atomic bond length (MODEL "
-                          "§3 default) or each bond's equilibrium length");
-  lambda_ = l == "atomic" ? Lambda::Atomic : Lambda::PairDistance;
+  const auto l = p.choice(
+      "lambda", "pair_distance", {"pair_distance", "atomic", "delta_literal"},
+      "reading of the bond constants (MODEL §3): pair_distance = eqs. 4.11-4.12 with each bond's "
+      "own b0 (k0 = A_B E / b0); atomic = with the material's lambda (0.52 nm); delta_literal = "
+      "delta = lambda, sigma* = pi gamma / (2 delta) (eq. 4.10; eq. 4.9 does not hold then)");
+  reading_ = l == "atomic"          ? BondReading::Atomic
+             : l == "delta_literal" ? BondReading::DeltaLiteral
+                                    : BondReading::PairDistance;
 }
 
 void BondForce::setup(Scene& s) {
   const Bonds& b = s.bonds;
   const Bodies& bd = s.bodies;
   std::map<std::tuple<double, double, double, double>, std::uint32_t> index;
+  laws_.clear();
   lawOf_.resize(b.size());
   for (std::size_t k = 0; k < b.size(); ++k) {
+    const double diameter = bd.r[b.i[k]] + bd.r[b.j[k]]; // A_B = (2R)^2 for equal spheres
+    const double area = diameter * diameter;
     // A bond between two materials takes the weaker one (lower sigma*): the interface fails first.
     const Material& mi = s.material(bd.material[b.i[k]]);
     const Material& mj = s.material(bd.material[b.j[k]]);
-    const Material& m = mi.gamma * mi.E / mi.lambda <= mj.gamma * mj.E / mj.lambda ? mi : mj;
-    const double diameter = bd.r[b.i[k]] + bd.r[b.j[k]]; // A_B = (2R)^2 for equal spheres
-    const double lambda = lambda_ == Lambda::Atomic ? m.lambda : b.b0[k];
-    const auto key = std::make_tuple(diameter * diameter, m.E, m.gamma, lambda);
+    const BondLaw li = bondLawFor(reading_, area, mi, b.b0[k]);
+    const BondLaw lj = bondLawFor(reading_, area, mj, b.b0[k]);
+    const BondLaw& weaker = li.aSigma <= lj.aSigma ? li : lj;
+    const auto key = std::make_tuple(area, weaker.aSigma, weaker.delta, weaker.k0);
     auto [it, fresh] = index.emplace(key, static_cast<std::uint32_t>(laws_.size()));
-    if (fresh) laws_.push_back(makeBondLaw(diameter * diameter, m.E, m.gamma, lambda));
+    if (fresh) laws_.push_back(weaker);
     lawOf_[k] = it->second;
   }
   bondForce_.assign(b.size(), Vec3::Zero());
@@ -139,16 +189,38 @@ void BondForce::reportEnergy(const Scene& s, EnergyLedger& l) const {
 }
 
 void BondForce::reportSummary(const Scene& s, std::map<std::string, std::string>& out) const {
-  out["bonds_total"] = std::to_string(s.bonds.size());
+  const Bonds& b = s.bonds;
+  const Bodies& bd = s.bodies;
+  out["bonds_total"] = std::to_string(b.size());
   out["bonds_broken"] = std::to_string(broken_);
-  out["bond_lambda"] = json::quote(lambda_ == Lambda::Atomic ? "atomic" : "pair_distance");
-  // One entry per distinct law (three with pair_distance: face, edge, corner bonds).
-  std::vector<std::string> laws;
-  for (const auto& l : laws_)
-    laws.push_back(json::object({{"sigma_A_N", json::number(l.aSigma)},
-                                 {"delta_m", json::number(l.delta)},
-                                 {"k0_N_per_m", json::number(l.k0)}}));
-  out["bond_laws"] = json::array(laws);
+  out["bond_lambda"] = json::quote(readingName(reading_));
+  // One entry per bond class, bond area and material pair (face, edge, corner on a lattice), with
+  // the law of its first bond: within a class b0 differs only by rounding.
+  struct Group {
+    std::size_t first, count;
+  };
+  std::map<std::tuple<std::string, double, std::int32_t, std::int32_t>, Group> groups;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const double diameter = bd.r[b.i[k]] + bd.r[b.j[k]];
+    const auto mi = bd.material[b.i[k]], mj = bd.material[b.j[k]];
+    auto [it, fresh] = groups.emplace(std::make_tuple(std::string(bondClass(b.b0[k], diameter)),
+                                                      diameter, std::min(mi, mj), std::max(mi, mj)),
+                                      Group{k, 0});
+    ++it->second.count;
+  }
+  std::vector<std::string> classes;
+  for (const auto& [key, g] : groups) {
+    const BondLaw& l = law(g.first);
+    const double area = std::pow(std::get<1>(key), 2);
+    classes.push_back(json::object({{"class", json::quote(std::get<0>(key))},
+                                    {"bonds", std::to_string(g.count)},
+                                    {"b0_m", json::number(b.b0[g.first])},
+                                    {"area_m2", json::number(area)},
+                                    {"sigma_star_Pa", json::number(l.aSigma / area)},
+                                    {"delta_m", json::number(l.delta)},
+                                    {"k0_N_per_m", json::number(l.k0)}}));
+  }
+  out["bond_classes"] = json::array(classes);
 }
 
 } // namespace spall

@@ -2,13 +2,17 @@
 // Cohesive bond law, MODEL.md §3 (thesis 4.1.4, 4.2.2, eqs. 4.7-4.14):
 //   tension 0 <= u <= delta:  F = A_B sigma* sin(pi u / delta)   (attractive)
 //   u > delta:                F = 0 within a step; the bond breaks for good at the step's end
-//   compression u < 0:        F = k0 u, k0 = A_B sigma* pi / delta = A_B E / lambda  (repulsive)
-// with sigma* = sqrt(gamma E / (2 lambda)) (eq. 4.11), delta = sqrt(pi^2 gamma lambda / (2 E))
-// (eq. 4.12), A_B = (2R)^2. lambda is the atomic bond length of the material (default) or, as an
-// option, each bond's own equilibrium length ("pair_distance").
+//   compression u < 0:        F = k0 u, k0 = A_B sigma* pi / delta (repulsive)
+// with A_B = (2R)^2. Three readings of the thesis's constants (bond_force.lambda):
+//   pair_distance (default): sigma* = sqrt(gamma E / (2 L)) (eq. 4.11), delta = sqrt(pi^2 gamma L /
+//     (2 E)) (eq. 4.12) with L = the bond's own b0, so k0 = A_B E / b0 (Hooke, eq. 4.9);
+//   atomic: the same with L = the material's atomic bond length lambda (0.52 nm);
+//   delta_literal: delta = lambda given, sigma* = pi gamma / (2 delta) (eq. 4.10); eq. 4.9 then
+//     does not hold (k0 = A_B sigma* pi / delta is not A_B E / b0).
 #include "core/Config.hpp"
 #include "core/Csr.hpp"
 #include "core/Engine.hpp"
+#include "core/Material.hpp"
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -48,12 +52,18 @@ struct BondLaw {
   double ruptureEnergy() const { return 2 * aSigma * delta / 3.141592653589793; } // eq. 4.10
 };
 
-// The law for area A_B, material (E, gamma) and length lambda.
-BondLaw makeBondLaw(double area, double E, double gamma, double lambda);
+// The law for area A_B, material (E, gamma) and length L in eqs. 4.11-4.12.
+BondLaw makeBondLaw(double area, double E, double gamma, double L);
+// The law for area A_B, surface energy gamma and a given rupture stretch delta (eq. 4.10).
+BondLaw makeBondLawFromDelta(double area, double gamma, double delta);
+
+// How the thesis's constants are read (bond_force.lambda, MODEL.md §3).
+enum class BondReading { PairDistance, Atomic, DeltaLiteral };
+// The law of a bond of length b0 and area A_B in material m under reading r.
+BondLaw bondLawFor(BondReading r, double area, const Material& m, double b0);
 
 class BondForce : public ForceEngine {
 public:
-  enum class Lambda { Atomic, PairDistance };
   explicit BondForce(Params& p);
   void setup(Scene& s) override;
   void addForces(const Scene& s, const State& st, Vec3* f) override;
@@ -63,9 +73,10 @@ public:
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
   const BondLaw& law(std::size_t bond) const { return laws_[lawOf_[bond]]; }
   std::size_t broken() const { return broken_; }
+  BondReading reading() const { return reading_; }
 
 private:
-  Lambda lambda_;
+  BondReading reading_;
   std::vector<BondLaw> laws_;        // distinct laws
   std::vector<std::uint32_t> lawOf_; // per bond
   std::vector<Vec3> bondForce_;      // force on i of each bond at the last evaluation

@@ -29,12 +29,12 @@ double LoadSchedule::load(double t) const {
                 level(unloadIncrements - j - 1, unloadIncrements), t - tu - j * step);
 }
 
-// Defaults: 2 mN, inside the thesis's 1-5 mN (Fig. 6.9) and elastic (no bond breaks) for the
-// default block, and a schedule chosen by the convergence check recorded in
-// scenes/presets/nanoindentation_default.ini: with all durations doubled, E_s and H change by
-// less than 2 %. MODEL §9: the indenter oscillates on its contact stiffness with a period of
-// about 1.7 ns at 2 mN, and local damping removes about 60 % of the amplitude per half period,
-// so each ramp is about one period and each hold about 1.5 periods.
+// Defaults: 2 mN, inside the thesis's 1-5 mN (Fig. 6.9), and a schedule chosen by the
+// convergence check recorded in scenes/presets/nanoindentation_default.ini (made with the former
+// bond reading lambda = atomic): with all durations doubled, E_s and H changed by less than 2 %.
+// MODEL §9: the indenter oscillates on its contact stiffness with a period of about 1.7 ns at 2 mN,
+// and local damping removes about 60 % of the amplitude per half period, so each ramp is about one
+// period and each hold about 1.5 periods.
 IndenterLoad::IndenterLoad(Params& p) {
   schedule_.pMax = p.real("p_max", 2e-3, Range::positive(), "maximum load P_max [N]");
   schedule_.increments = static_cast<int>(

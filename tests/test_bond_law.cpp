@@ -1,9 +1,11 @@
-// The bond law of MODEL §3 (thesis eqs. 4.10-4.14), checked against its closed-form values.
+// The bond law of docs/model.md §3 (thesis eqs. 4.10-4.14), checked against its closed-form values.
 #include "TestScene.hpp"
 #include "engines/BondForce.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <regex>
 
 using namespace spall;
 using std::numbers::pi;
@@ -37,18 +39,96 @@ std::unique_ptr<Scene> pair(double v, double dt) {
   s->setup();
   return s;
 }
+
+// The summary's bond_classes entry of one class, as "key": value text.
+std::string classEntry(const std::string& classes, const std::string& name) {
+  const std::smatch m = [&] {
+    std::smatch r;
+    std::regex_search(classes, r, std::regex("\\{[^}]*\"class\": \"" + name + "\"[^}]*\\}"));
+    return r;
+  }();
+  return m.empty() ? std::string() : m.str();
+}
+
+double field(const std::string& entry, const std::string& key) {
+  std::smatch m;
+  if (!std::regex_search(entry, m, std::regex("\"" + key + "\": ([-+0-9.eE]+)"))) return NAN;
+  return std::stod(m[1]);
+}
 } // namespace
 
-TEST_CASE("bond constants follow eqs. 4.11 and 4.12 with the atomic bond length") {
-  const Material m; // YSZ defaults: E 200 GPa, gamma 1.4 J/m^2, lambda 0.52 nm
-  const BondLaw law = makeBondLaw(std::pow(116e-9, 2), m.E, m.gamma, m.lambda);
-  const double sigma = std::sqrt(m.gamma * m.E / (2 * m.lambda));
-  CHECK(sigma == Approx(16.4e9).epsilon(0.003));       // MODEL §3: sigma* ~ 16.4 GPa
-  CHECK(law.delta == Approx(0.134e-9).epsilon(0.003)); // MODEL §3: delta ~ 0.134 nm
-  CHECK(law.k0 == Approx(std::pow(116e-9, 2) * m.E / m.lambda).epsilon(1e-12)); // Hooke, eq. 4.9
-  // Full separation releases A_B 2 sigma* delta / pi = A_B gamma (eq. 4.10 with gamma_B = gamma):
-  // with eqs. 4.11-4.12 the product sigma* delta is pi gamma / 2, independent of lambda.
-  CHECK(law.ruptureEnergy() / (std::pow(116e-9, 2) * m.gamma) == Approx(1).epsilon(1e-12));
+TEST_CASE("each bond reading gives sigma*, delta and k0 of face, edge and corner bonds") {
+  // Independent arithmetic with the YSZ constants of thesis Table 4.2 written out: E 200 GPa,
+  // gamma 1.4 J/m^2, lambda 0.52 nm; R = 58 nm, so a = 116 nm and A_B = a^2.
+  const double E = 200e9, gamma = 1.4, lambda = 0.52e-9, a = 116e-9, A = a * a;
+  const double b0[3] = {a, std::sqrt(2.0) * a, std::sqrt(3.0) * a};
+  const char* names[3] = {"face", "edge", "corner"};
+  struct Expected {
+    double sigma, delta, k0;
+  };
+  auto expected = [&](const std::string& reading, int c) -> Expected {
+    if (reading ==
+        "delta_literal") { // delta given; sigma* from A_B 2 sigma* delta / pi = A_B gamma
+      const double sigma = pi * gamma / (2 * lambda);
+      return {sigma, lambda, A * sigma * pi / lambda};
+    }
+    const double L = reading == "atomic" ? lambda : b0[c];
+    // eqs. 4.11, 4.12; Hooke over L (eq. 4.9)
+    return {std::sqrt(gamma * E / (2 * L)), std::sqrt(pi * pi * gamma * L / (2 * E)), A * E / L};
+  };
+  // The rounded values of the model documentation (docs/model.md §3) for face bonds.
+  const Expected pairFace = expected("pair_distance", 0), atomic = expected("atomic", 0),
+                 literal = expected("delta_literal", 0);
+  CHECK(pairFace.sigma == Approx(1.1e9).epsilon(0.01));
+  CHECK(pairFace.delta == Approx(2.0e-9).epsilon(0.01));
+  CHECK(pairFace.k0 == Approx(2.32e4).epsilon(0.01));
+  CHECK(atomic.sigma == Approx(16.4e9).epsilon(0.003));
+  CHECK(atomic.delta == Approx(0.134e-9).epsilon(0.003));
+  CHECK(atomic.k0 == Approx(5.18e6).epsilon(0.003));
+  CHECK(literal.sigma == Approx(4.23e9).epsilon(0.003));
+  CHECK(literal.k0 == Approx(3.44e5).epsilon(0.003));
+
+  for (const std::string reading : {"", "pair_distance", "atomic", "delta_literal"}) {
+    const std::string effective = reading.empty() ? "pair_distance" : reading; // the default
+    INFO("bond_force.lambda = " << (reading.empty() ? "(default)" : reading));
+    // A dense 3 x 3 x 3 block: every bond class occurs.
+    auto s =
+        test::sceneFromIni("[lattice]\nsize = 348e-9 348e-9 348e-9\nradius = 58e-9\n"
+                           "[engines]\nlist = bond_force rk4\n" +
+                           (reading.empty() ? "" : "[bond_force]\nlambda = " + reading + "\n"));
+    const auto* bf = s->find<BondForce>();
+    std::map<std::string, std::string> summary;
+    bf->reportSummary(*s, summary);
+    CHECK(summary["bond_lambda"] == "\"" + effective + "\"");
+    int seen[3] = {0, 0, 0};
+    for (std::size_t k = 0; k < s->bonds.size(); ++k) {
+      const int c = static_cast<int>(std::lround(std::pow(s->bonds.b0[k] / a, 2))) - 1;
+      REQUIRE((c >= 0 && c < 3));
+      const Expected e = expected(effective, c);
+      const BondLaw& law = bf->law(k);
+      if (seen[c]++) continue; // one bond per class is enough for the law; all are counted
+      CHECK(law.aSigma / A == Approx(e.sigma).epsilon(1e-12));
+      CHECK(law.delta == Approx(e.delta).epsilon(1e-12));
+      CHECK(law.k0 == Approx(e.k0).epsilon(1e-12));
+      // Full separation releases A_B gamma (eq. 4.10) under every reading.
+      CHECK(law.ruptureEnergy() / (A * gamma) == Approx(1).epsilon(1e-12));
+    }
+    // 27 sites: 54 face, 72 edge, 32 corner bonds.
+    CHECK(seen[0] == 54);
+    CHECK(seen[1] == 72);
+    CHECK(seen[2] == 32);
+    for (int c = 0; c < 3; ++c) {
+      const std::string entry = classEntry(summary["bond_classes"], names[c]);
+      INFO("class " << names[c] << ": " << entry);
+      REQUIRE(!entry.empty());
+      const Expected e = expected(effective, c);
+      CHECK(field(entry, "bonds") == seen[c]);
+      CHECK(field(entry, "b0_m") == Approx(b0[c]).epsilon(1e-12));
+      CHECK(field(entry, "sigma_star_Pa") == Approx(e.sigma).epsilon(1e-12));
+      CHECK(field(entry, "delta_m") == Approx(e.delta).epsilon(1e-12));
+      CHECK(field(entry, "k0_N_per_m") == Approx(e.k0).epsilon(1e-12));
+    }
+  }
 }
 
 TEST_CASE("the bond law's inlined sine matches std::sin on [0, pi]") {

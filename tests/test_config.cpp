@@ -47,7 +47,7 @@ TEST_CASE("a wrong type is an error") {
   CHECK_THAT(errorOf(std::string(kBase) + "[collider]\nskin = wide\n"),
              Contains("collider.skin") && Contains("not a number"));
   CHECK_THAT(errorOf(std::string(kBase) + "[bond_force]\nlambda = long\n"),
-             Contains("not one of: atomic, pair_distance"));
+             Contains("not one of: pair_distance, atomic, delta_literal"));
 }
 
 TEST_CASE("an out-of-range value is an error") {

@@ -1,7 +1,7 @@
-// RK4 convergence order on a single-bond oscillator in the linear range (MODEL §6). Body 1 (mass
-// m) is bonded to a fixed body 0 and starts displaced by u0 << delta, so x(t) = u0 cos(w t) with
-// w = sqrt(k0 / m) (the sine law's slope at 0 is k0 and its cubic term is (pi u0/delta)^2/6 ~ 2e-8
-// relative here). The global error of a fourth-order method falls 16x when dt halves.
+// RK4 convergence order on a single-bond oscillator in the linear range (docs/model.md §6). Body 1
+// (mass m) is bonded to a fixed body 0 and starts displaced by u0 << delta, so x(t) = u0 cos(w t)
+// with w = sqrt(k0 / m) (the sine law's slope at 0 is k0 and its cubic term is (pi u0/delta)^2/6 ~
+// 2e-8 relative here). The global error of a fourth-order method falls 16x when dt halves.
 #include "TestScene.hpp"
 #include "engines/BondForce.hpp"
 #include <catch2/catch.hpp>
@@ -13,7 +13,8 @@ namespace {
 double errorAfterTenPeriods(const std::string& integrator, double omegaDt) {
   const double m = 1e-17;
   const Material ysz;
-  const BondLaw law = makeBondLaw(std::pow(116e-9, 2), ysz.E, ysz.gamma, ysz.lambda);
+  // The engine's default reading (pair distance): L = b0 = 116 nm.
+  const BondLaw law = makeBondLaw(std::pow(116e-9, 2), ysz.E, ysz.gamma, 116e-9);
   const double w = std::sqrt(law.k0 / m), u0 = 1e-4 * law.delta;
   char ini[1024];
   std::snprintf(ini, sizeof ini, R"(
