@@ -11,4 +11,10 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+// The run itself failed (an unstable step, a non-finite state): one line, like ConfigError.
+class RunError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
 } // namespace spall

@@ -1,4 +1,5 @@
 #include "engines/Collider.hpp"
+#include "core/Error.hpp"
 #include "core/Json.hpp"
 #include "core/Parallel.hpp"
 #include "core/Scene.hpp"
@@ -43,48 +44,38 @@ void Collider::rebuild(Scene& s) {
   auto& c = s.contacts;
   c.i.clear(), c.j.clear();
 
-  // Cell list over the particles; cells of size 2 rmax + skin hold every candidate pair.
+  // Cells of size 2 rmax + skin hold every candidate pair; only occupied cells are stored.
   if (!particles.empty()) {
-    Vec3 lo = b.x[particles[0]], hi = lo;
-    for (Index k : particles) lo = lo.cwiseMin(b.x[k]), hi = hi.cwiseMax(b.x[k]);
-    const double cell = 2 * rmax + skin_;
-    Eigen::Array3i dims = ((hi - lo) / cell).array().floor().cast<int>() + 1;
-    const std::size_t nCells = static_cast<std::size_t>(dims.x()) * dims.y() * dims.z();
-    auto cellCoord = [&](Index k) {
-      return ((b.x[k] - lo) / cell).array().floor().cast<int>().min(dims - 1).eval();
-    };
-    auto cellIndex = [&](const Eigen::Array3i& q) {
-      return static_cast<std::size_t>(q.x()) +
-             dims.x() * (q.y() + static_cast<std::size_t>(dims.y()) * q.z());
-    };
-    // Counting sort of particles by cell (ascending body index within a cell).
-    std::vector<std::uint32_t> start(nCells + 1, 0), members(particles.size());
-    std::vector<std::size_t> cellOf(particles.size());
-    for (std::size_t p = 0; p < particles.size(); ++p)
-      ++start[(cellOf[p] = cellIndex(cellCoord(particles[p]))) + 1];
-    for (std::size_t q = 0; q < nCells; ++q) start[q + 1] += start[q];
-    {
-      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      for (std::size_t p = 0; p < particles.size(); ++p)
-        members[fill[cellOf[p]]++] = static_cast<std::uint32_t>(particles[p]);
+    Vec3 lo = b.x[particles[0]];
+    for (Index k : particles) {
+      if (!b.x[k].allFinite())
+        throw RunError("collider: body " + std::to_string(b.id[k]) +
+                       " has a non-finite position at step " + std::to_string(s.stepIndex) +
+                       " (the run is unstable: reduce run.dt)");
+      lo = lo.cwiseMin(b.x[k]);
     }
+    const double cell = 2 * rmax + skin_;
+    auto cellOf = [&](Index k) {
+      const Vec3 q = (b.x[k] - lo) / cell;
+      return SpatialHash::Cell{cellCoordinate(q.x()), cellCoordinate(q.y()), cellCoordinate(q.z())};
+    };
+    std::vector<SpatialHash::Cell> cells(particles.size());
+    parallelFor(
+        particles.size(), [&](std::size_t p) { cells[p] = cellOf(particles[p]); }, 4096);
+    grid_.build(cells);
     // Two passes (count, then fill) so pairs come out ordered by i whatever the thread count.
     const double sk = skin_;
     auto visit = [&](std::size_t p, auto&& emit) {
       const Index i = particles[p];
-      const Eigen::Array3i q = cellCoord(i);
+      const SpatialHash::Cell q = cells[p];
       for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const Eigen::Array3i o = q + Eigen::Array3i(dx, dy, dz);
-            if ((o < 0).any() || (o >= dims).any()) continue;
-            const std::size_t ci = cellIndex(o);
-            for (std::uint32_t m = start[ci]; m < start[ci + 1]; ++m) {
-              const auto j = static_cast<Index>(members[m]);
+          for (int dx = -1; dx <= 1; ++dx)
+            for (std::uint32_t m : grid_.members({q[0] + dx, q[1] + dy, q[2] + dz})) {
+              const Index j = particles[m];
               const double cut = b.r[i] + b.r[j] + sk;
               if (j > i && (b.x[j] - b.x[i]).squaredNorm() < cut * cut) emit(j);
             }
-          }
     };
     std::vector<std::uint32_t> count(particles.size() + 1, 0);
     parallelFor(
@@ -115,6 +106,7 @@ void Collider::rebuild(Scene& s) {
 void Collider::reportSummary(const Scene& s, std::map<std::string, std::string>& out) const {
   out["collider_rebuilds"] = std::to_string(s.contacts.rebuilds);
   out["collider_skin_m"] = json::number(skin_);
+  out["collider_occupied_cells"] = std::to_string(grid_.occupiedCells());
 }
 
 } // namespace spall

@@ -113,6 +113,9 @@ int guardedMain(const char* exe, const std::function<int()>& body) {
   } catch (const ConfigError& e) {
     std::cerr << exe << ": error: " << e.what() << "\n";
     return 1;
+  } catch (const RunError& e) {
+    std::cerr << exe << ": run failed: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << exe << ": internal error: " << e.what() << "\n";
     return 2;

@@ -1,6 +1,7 @@
 # Unit and physics tests of the core and the built-in engines.
 add_executable(test_core
   ${CMAKE_CURRENT_LIST_DIR}/test_bond_law.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_collider.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_config.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_damper.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_determinism.cpp

@@ -1,0 +1,60 @@
+#include "engines/SpatialHash.hpp"
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+namespace spall {
+
+namespace {
+// Mixes a cell into a well-spread 64-bit hash (splitmix64 finaliser over a linear combination).
+std::uint64_t hashCell(const SpatialHash::Cell& c) {
+  std::uint64_t h = static_cast<std::uint64_t>(c[0]) * 0x9E3779B97F4A7C15ull ^
+                    static_cast<std::uint64_t>(c[1]) * 0xC2B2AE3D27D4EB4Full ^
+                    static_cast<std::uint64_t>(c[2]) * 0x165667B19E3779F9ull;
+  h ^= h >> 30, h *= 0xBF58476D1CE4E5B9ull;
+  h ^= h >> 27, h *= 0x94D049BB133111EBull;
+  return h ^ (h >> 31);
+}
+} // namespace
+
+std::int64_t cellCoordinate(double q) {
+  const double bound = static_cast<double>(SpatialHash::kMaxCell);
+  return static_cast<std::int64_t>(std::floor(std::clamp(q, -bound, bound)));
+}
+
+std::size_t SpatialHash::slotOf(const Cell& c) const {
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t s = hashCell(c) & mask;; s = (s + 1) & mask)
+    if (slots_[s] == kEmpty || keys_[slots_[s]] == c) return s;
+}
+
+void SpatialHash::build(const std::vector<Cell>& cellOf) {
+  // At most half full, so linear probing stays short.
+  slots_.assign(std::bit_ceil(std::max<std::size_t>(16, 2 * cellOf.size())), kEmpty);
+  keys_.clear();
+  std::vector<std::uint32_t> cellNumber(cellOf.size());
+  for (std::size_t p = 0; p < cellOf.size(); ++p) {
+    const std::size_t s = slotOf(cellOf[p]);
+    if (slots_[s] == kEmpty) {
+      slots_[s] = static_cast<std::uint32_t>(keys_.size());
+      keys_.push_back(cellOf[p]);
+    }
+    cellNumber[p] = slots_[s];
+  }
+  // Counting sort of members by cell, ascending p within a cell.
+  start_.assign(keys_.size() + 1, 0);
+  for (auto c : cellNumber) ++start_[c + 1];
+  for (std::size_t c = 0; c < keys_.size(); ++c) start_[c + 1] += start_[c];
+  members_.resize(cellOf.size());
+  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  for (std::size_t p = 0; p < cellOf.size(); ++p)
+    members_[fill[cellNumber[p]]++] = static_cast<std::uint32_t>(p);
+}
+
+std::span<const std::uint32_t> SpatialHash::members(const Cell& c) const {
+  const std::uint32_t n = slots_[slotOf(c)];
+  if (n == kEmpty) return {};
+  return {members_.data() + start_[n], members_.data() + start_[n + 1]};
+}
+
+} // namespace spall

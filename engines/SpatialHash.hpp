@@ -1,0 +1,39 @@
+#pragma once
+// Sparse cell grid for neighbour search: only occupied cells are stored, in an open-addressing
+// hash table, so memory and build time are O(members) however far apart the members are (a
+// fragment thrown a millimetre from the block costs one cell, not a grid spanning the gap).
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace spall {
+
+class SpatialHash {
+public:
+  using Cell = std::array<std::int64_t, 3>;
+  // Cell coordinates are clamped to +-kMaxCell: beyond that, cells merge at the bound, which
+  // costs speed for absurdly distant members but never correctness (merged members stay adjacent).
+  static constexpr std::int64_t kMaxCell = std::int64_t{1} << 40;
+
+  // Builds the grid from the cell of each member p = 0..n-1; members of a cell are kept in
+  // ascending p, so every traversal order is fixed by the input alone.
+  void build(const std::vector<Cell>& cellOf);
+  // The members of cell c (empty if unoccupied).
+  std::span<const std::uint32_t> members(const Cell& c) const;
+  std::size_t occupiedCells() const { return keys_.size(); }
+  std::size_t tableSlots() const { return slots_.size(); }
+
+private:
+  static constexpr std::uint32_t kEmpty = ~std::uint32_t{0};
+  std::size_t slotOf(const Cell& c) const; // the slot holding c, or the empty slot where it goes
+  std::vector<std::uint32_t> slots_;       // hash slot -> cell number, or kEmpty
+  std::vector<Cell> keys_;                 // cell number -> cell
+  std::vector<std::uint32_t> start_;       // cell number -> first of its members (CSR)
+  std::vector<std::uint32_t> members_;
+};
+
+// The cell of coordinate q (in cell units, relative to the grid origin); q must be finite.
+std::int64_t cellCoordinate(double q);
+
+} // namespace spall
