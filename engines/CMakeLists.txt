@@ -1,7 +1,8 @@
 # Built-in engines are part of libspall (one file pair per engine, named after what it models).
 target_sources(spall PRIVATE
   BondForce.cpp BoundaryConditions.cpp Builtin.cpp Collider.cpp EnergyTracker.cpp HertzLaw.cpp
-  Integrator.cpp LocalDamper.cpp Rk4Integrator.cpp RuptureLog.cpp SpatialHash.cpp VelocityVerlet.cpp)
+  HertzValidity.cpp Integrator.cpp LocalDamper.cpp Rk4Integrator.cpp RuptureLog.cpp SpatialHash.cpp
+  VelocityVerlet.cpp)
 include(vtk.cmake)
 include(indentation.cmake OPTIONAL) # indenter load schedule and controller
 include(impact.cmake OPTIONAL)      # fragment (spall) detection

@@ -5,6 +5,7 @@
 #include "engines/Collider.hpp"
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace spall {
 
@@ -22,6 +23,16 @@ void HertzLaw::setup(Scene& s) {
       const Material &ma = s.materials[a], &mb = s.materials[b];
       eStarTable_[a * nMat_ + b] = 1 / ((1 - ma.nu * ma.nu) / ma.E + (1 - mb.nu * mb.nu) / mb.E);
     }
+  validity_ = HertzValidity();
+  validity_.observe(s); // the initial state (the collider is set up before force engines)
+}
+
+void HertzLaw::finish(Scene&) {
+  if (const auto w = validity_.warning()) std::fprintf(stderr, "%s\n", w->c_str());
+}
+
+void HertzLaw::reportSummary(const Scene&, std::map<std::string, std::string>& out) const {
+  out["hertz_validity"] = validity_.summary();
 }
 
 double HertzLaw::eStar(const Scene& s, std::size_t p) const {

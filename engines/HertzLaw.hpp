@@ -3,8 +3,11 @@
 // the collider's candidate list, bonded or not:
 //   F = 4/3 E* sqrt(R*) d^(3/2),  d = r_i + r_j - |x_j - x_i| > 0, repulsive along the centre line,
 //   1/E* = (1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j,  1/R* = 1/r_i + 1/r_j.
+// Once per step, at the committed state, its validity monitor (engines/HertzValidity.hpp) tracks
+// the largest overlap / R* per contact class; a run past 0.1 ends with a warning on stderr.
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
+#include "engines/HertzValidity.hpp"
 #include <vector>
 
 namespace spall {
@@ -14,12 +17,16 @@ public:
   explicit HertzLaw(Params& p);
   void setup(Scene& s) override;
   void addForces(const Scene& s, const State& st, Vec3* f) override;
+  void step(Scene& s) override { validity_.observe(s); }
+  void finish(Scene& s) override;
+  void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
   void addStiffness(const Scene& s, std::vector<double>& rowSum) const override;
   void reportEnergy(const Scene& s, EnergyLedger& l) const override;
   // Contact force on one body at the committed state (e.g. the indenter's reaction).
   Vec3 contactForceOn(const Scene& s, Index body) const;
   // Number of pairs overlapping at the committed state that involve body.
   std::size_t contactsOf(const Scene& s, Index body) const;
+  const HertzValidity& validity() const { return validity_; }
 
 private:
   struct PairLaw {
@@ -35,6 +42,7 @@ private:
   std::vector<Vec3> pairForce_;
   std::vector<PairLaw> pairLaws_;   // per candidate pair, for the collider rebuild below
   std::int64_t lawsOfRebuild_ = -1; // Contacts::rebuilds when pairLaws_ was filled
+  HertzValidity validity_;
 };
 
 } // namespace spall

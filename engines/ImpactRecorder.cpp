@@ -34,7 +34,8 @@ void ImpactRecorder::setup(Scene& s) {
   res_.maxPenetration = penetration(s);
   csv_.open(s.outputDir + "/impact.csv",
             {"step", "time", "x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz", "penetration",
-             "broken_bonds", "kinetic_particles", "kinetic_projectile"});
+             "broken_bonds", "kinetic_particles", "kinetic_projectile", "overlap_over_r_star_tool",
+             "overlap_over_r_star_particle"});
   track(s);
   record(s);
 }
@@ -87,7 +88,9 @@ void ImpactRecorder::record(const Scene& s) {
   csv_.row({static_cast<double>(s.stepIndex), s.time, x.x(), x.y(), x.z(), v.x(), v.y(), v.z(),
             lastForce_.x(), lastForce_.y(), lastForce_.z(), penetration(s),
             static_cast<double>(s.ruptures.size()), keParticles,
-            0.5 * b.m[projectile_] * v.squaredNorm()});
+            0.5 * b.m[projectile_] * v.squaredNorm(),
+            hertz_->validity().current(ContactClass::ToolParticle),
+            hertz_->validity().current(ContactClass::ParticleParticle)});
   lastStep_ = s.stepIndex;
 }
 

@@ -58,8 +58,14 @@ void IndenterController::setup(Scene& s) {
   }
   for (int k = 0; k < 3; ++k)
     lateral_ |= !(b.blocked[ind_] & (1u << k)) && std::abs(dir_[k]) < 1 - 1e-12;
-  std::vector<std::string> cols{"time",  "load",         "reaction",
-                                "depth", "broken_bonds", "kinetic_energy"};
+  std::vector<std::string> cols{"time",
+                                "load",
+                                "reaction",
+                                "depth",
+                                "broken_bonds",
+                                "kinetic_energy",
+                                "overlap_over_r_star_tool",
+                                "overlap_over_r_star_particle"};
   if (lateral_) cols.push_back("lateral_drift");
   csv_.open(s.outputDir + "/ph.csv", cols);
   record(s);
@@ -106,9 +112,14 @@ void IndenterController::prescribeVelocity(Scene& s) {
 
 void IndenterController::record(const Scene& s) {
   const Vec3 u = s.bodies.x[ind_] - x0_;
-  std::vector<double> row{
-      s.time,           load(s), reaction(s), u.dot(dir_), static_cast<double>(s.ruptures.size()),
-      s.kineticEnergy()};
+  std::vector<double> row{s.time,
+                          load(s),
+                          reaction(s),
+                          u.dot(dir_),
+                          static_cast<double>(s.ruptures.size()),
+                          s.kineticEnergy(),
+                          hertz_->validity().current(ContactClass::ToolParticle),
+                          hertz_->validity().current(ContactClass::ParticleParticle)};
   if (lateral_) row.push_back((u - u.dot(dir_) * dir_).norm());
   csv_.row(row);
   lastRow_ = s.stepIndex;

@@ -11,7 +11,9 @@
 // depth mode: the reaction), reaction [N] (Hertz contact force on the indenter, component
 // opposing the load direction, so it equals the load at equilibrium), depth [m] (displacement
 // along the load direction from the initial contact position, positive into the sample),
-// broken_bonds, kinetic_energy [J], and lateral_drift [m] when the indenter is free sideways.
+// broken_bonds, kinetic_energy [J], overlap_over_r_star_tool and overlap_over_r_star_particle
+// (the Hertz validity monitor's current largest overlap / R* of tool-particle and of
+// particle-particle contacts, MODEL §4), and lateral_drift [m] when the indenter is free sideways.
 //
 // Once unloading has begun, the indenter can lose contact and fly off (MODEL §9): the depth at
 // that moment is h_f, and the run stops there (after_contact_loss = stop) or the indenter is held

@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
+#include "engines/HertzLaw.hpp"
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -40,6 +41,7 @@ struct Snapshot {
   std::size_t frame = 0;
   std::vector<Vec3> x, v, f, x0;
   std::vector<double> r;
+  std::vector<double> overlap; // largest current Hertz overlap / R* per body; empty without Hertz
   std::vector<std::int32_t> material;
   std::vector<std::uint8_t> blocked;
   std::vector<BodyGroup> group;
@@ -155,6 +157,8 @@ void VtkRecorder::Impl::write(BondMode mode, const std::string& dir,
   auto material = newArray<vtkIntArray>("material", 1, n);
   auto group = newArray<vtkUnsignedCharArray>("group", 1, n);
   auto fixed = newArray<vtkUnsignedCharArray>("fixed", 1, n);
+  auto overlap =
+      newArray<vtkDoubleArray>("hertz_overlap_over_r_star", 1, s.overlap.empty() ? 0 : n);
   for (std::size_t k = 0; k < n; ++k) {
     const Index a = order[k];
     for (int c = 0; c < 3; ++c) {
@@ -170,6 +174,7 @@ void VtkRecorder::Impl::write(BondMode mode, const std::string& dir,
     material->GetPointer(0)[k] = s.material[a];
     group->GetPointer(0)[k] = static_cast<std::uint8_t>(s.group[a]);
     fixed->GetPointer(0)[k] = s.blocked[a] == kBlockAll;
+    if (!s.overlap.empty()) overlap->GetPointer(0)[k] = s.overlap[a];
   }
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(pts);
@@ -185,6 +190,7 @@ void VtkRecorder::Impl::write(BondMode mode, const std::string& dir,
     for (vtkDataArray* arr : std::initializer_list<vtkDataArray*>{id, radius, vel, disp, force,
                                                                   damage, material, group, fixed})
       pd->GetPointData()->AddArray(arr);
+    if (!s.overlap.empty()) pd->GetPointData()->AddArray(overlap);
     addFieldData(pd, s);
     writeVtp(pd, (root / dir / name).string(), compression);
   }
@@ -286,6 +292,8 @@ void VtkRecorder::record(const Scene& scene) {
   s.material = b.material, s.blocked = b.blocked, s.group = b.group, s.id = b.id;
   s.bi = bd.i, s.bj = bd.j, s.intact = bd.intact;
   if (bonds_ != BondMode::None) s.b0 = bd.b0, s.breakStep = bd.breakStep;
+  s.overlap.clear();
+  if (scene.find<HertzLaw>()) s.overlap = HertzValidity::perBody(scene); // MODEL §4
   lastStep_ = scene.stepIndex;
   ++frames_;
   impl_->arena.enqueue(

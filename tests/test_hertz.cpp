@@ -1,14 +1,19 @@
-// Hertz head-on impact of two equal spheres without damping (MODEL §4), against the closed-form
-// Hertz solution (Johnson, Contact Mechanics, §11.4):
+// Hertz head-on impact of two equal spheres without damping (docs/model.md §4), against the
+// closed-form Hertz solution (Johnson, Contact Mechanics, §11.4):
 //   duration  t_c = 2.868 (m*^2 / (R* E*^2 v))^(1/5)
 //   max overlap d_m = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5),  F_max = 4/3 E* sqrt(R*) d_m^(3/2)
 // with m* = m/2, R* = R/2, 1/E* = 2 (1 - nu^2)/E, v the approach speed.
 #include "TestScene.hpp"
 #include "engines/Collider.hpp"
 #include "engines/HertzLaw.hpp"
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <numbers>
+#include <set>
+#include <unistd.h>
 
 using namespace spall;
 
@@ -115,4 +120,99 @@ list = collider hertz_law rk4
   const Vec3 fac = forceOnA();
   CHECK(fac.x() == Approx(closedForm(1e-6, 2e-6, 200e9, 0.25, 200e9, 0.25, 2e-8)));
   CHECK(fac.x() == Approx(hertz->contactForceOn(*s, 0).x()).epsilon(1e-12));
+}
+
+namespace {
+// An indenter sphere (R 500 nm) pressed into particle a by d1, and particle b pressed into a from
+// below by d2; everything blocked, so the overlaps are held exactly.
+std::unique_ptr<Scene> heldContacts(double d1, double d2) {
+  char ini[1024];
+  std::snprintf(ini, sizeof ini, R"(
+[sphere.a]
+group = particle
+radius = 58e-9
+position = 0 0 0
+blocked = all
+[sphere.b]
+group = particle
+radius = 58e-9
+position = 0 0 %.17g
+blocked = all
+[sphere.tool]
+group = indenter
+radius = 500e-9
+position = 0 0 %.17g
+blocked = all
+[engines]
+list = collider hertz_law rk4
+[rk4]
+dt = 1e-13
+)",
+                -(116e-9 - d2), 558e-9 - d1);
+  return test::sceneFromIni(ini);
+}
+
+// What `finish` writes to stderr.
+std::string stderrOfFinish(Scene& s) {
+  const auto path = test::freshDir("stderr") / "err.txt";
+  std::fflush(stderr);
+  const int saved = ::dup(2);
+  FILE* f = std::fopen(path.c_str(), "w");
+  ::dup2(::fileno(f), 2);
+  s.finish();
+  std::fflush(stderr);
+  ::dup2(saved, 2);
+  ::close(saved);
+  std::fclose(f);
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+} // namespace
+
+TEST_CASE(
+    "the Hertz validity monitor reports the overlap / R* of held contacts and warns past 0.1") {
+  // Independent values: R* = R1 R2 / (R1 + R2) for the tool pair, R / 2 for the equal particles.
+  const double rTool = 500e-9 * 58e-9 / 558e-9, rPair = 29e-9;
+  for (const double ratio : {0.05, 0.15}) {
+    INFO("tool overlap / R* = " << ratio);
+    const double d1 = ratio * rTool, d2 = 0.02 * rPair;
+    auto s = heldContacts(d1, d2);
+    for (int k = 0; k < 5; ++k) s->step();
+    const HertzValidity& v = s->find<HertzLaw>()->validity();
+    const OverlapPeak& tool = v.peak(ContactClass::ToolParticle);
+    const OverlapPeak& pp = v.peak(ContactClass::ParticleParticle);
+    CHECK(tool.ratio == Approx(ratio).epsilon(1e-9));
+    CHECK(tool.overlap == Approx(d1).epsilon(1e-9));
+    CHECK(tool.rStar == Approx(rTool).epsilon(1e-12));
+    CHECK(v.current(ContactClass::ToolParticle) == Approx(ratio).epsilon(1e-9));
+    CHECK(pp.ratio == Approx(0.02).epsilon(1e-6));
+    CHECK(v.current(ContactClass::ParticleParticle) == Approx(0.02).epsilon(1e-6));
+    // Held from the start: the peak is first seen at setup (step 0), at the contact point.
+    CHECK(tool.step == 0);
+    CHECK(std::set<std::int64_t>{tool.idI, tool.idJ} == std::set<std::int64_t>{0, 2});
+    CHECK(std::set<std::int64_t>{pp.idI, pp.idJ} == std::set<std::int64_t>{0, 1});
+    CHECK((tool.where - Vec3(0, 0, 58e-9 - d1 / 2)).norm() < 1e-15);
+    CHECK((pp.where - Vec3(0, 0, -58e-9 + d2 / 2)).norm() < 1e-15);
+    // Per body: a carries both contacts, b the particle pair, the tool its own.
+    const auto per = HertzValidity::perBody(*s);
+    CHECK(per[0] == Approx(ratio).epsilon(1e-9));
+    CHECK(per[1] == Approx(0.02).epsilon(1e-6));
+    CHECK(per[2] == Approx(ratio).epsilon(1e-9));
+    std::map<std::string, std::string> summary;
+    s->find<HertzLaw>()->reportSummary(*s, summary);
+    const std::string err = stderrOfFinish(*s);
+    INFO("stderr: " << err);
+    if (ratio > 0.1) {
+      CHECK(summary["hertz_validity"].find("\"exceeded\": true") != std::string::npos);
+      CHECK(v.warning());
+      CHECK(err.find("warning: Hertz contact past its validity") == 0);
+      CHECK(err.find("tool_particle 0.15") != std::string::npos);
+      CHECK(err.find("particle_particle") == std::string::npos); // 0.02: within the limit
+      CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    } else {
+      CHECK(summary["hertz_validity"].find("\"exceeded\": false") != std::string::npos);
+      CHECK_FALSE(v.warning());
+      CHECK(err.empty());
+    }
+  }
 }

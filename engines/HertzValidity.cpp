@@ -1,0 +1,122 @@
+#include "engines/HertzValidity.hpp"
+#include "core/Json.hpp"
+#include "core/Parallel.hpp"
+#include "core/Scene.hpp"
+#include <cstdio>
+
+namespace spall {
+
+const char* contactClassName(ContactClass c) {
+  return c == ContactClass::ParticleParticle ? "particle_particle" : "tool_particle";
+}
+
+namespace {
+struct Best {
+  double ratio = 0;
+  std::size_t pair = 0;
+};
+
+// d / R* of candidate pair p at the committed positions (0 without overlap).
+double overlapRatio(const Bodies& b, const Contacts& c, std::size_t p) {
+  const Index i = c.i[p], j = c.j[p];
+  const double reach = b.r[i] + b.r[j], d = reach - (b.x[j] - b.x[i]).norm();
+  return d > 0 ? d * reach / (b.r[i] * b.r[j]) : 0.0;
+}
+
+ContactClass classOf(const Bodies& b, Index i, Index j) {
+  return b.group[i] == BodyGroup::Particle && b.group[j] == BodyGroup::Particle
+             ? ContactClass::ParticleParticle
+             : ContactClass::ToolParticle;
+}
+} // namespace
+
+void HertzValidity::observe(const Scene& s) {
+  const Bodies& b = s.bodies;
+  const Contacts& c = s.contacts;
+  // Fixed chunks, combined in order with a strict '>': the first largest pair wins, as serially.
+  constexpr std::size_t chunk = 8192;
+  const std::size_t nChunks = (c.size() + chunk - 1) / chunk;
+  std::vector<std::array<Best, kContactClasses>> found(nChunks);
+  parallelFor(
+      nChunks,
+      [&](std::size_t k) {
+        for (std::size_t p = k * chunk; p < std::min(c.size(), (k + 1) * chunk); ++p) {
+          const double r = overlapRatio(b, c, p);
+          Best& best = found[k][static_cast<std::size_t>(classOf(b, c.i[p], c.j[p]))];
+          if (r > best.ratio) best = {r, p};
+        }
+      },
+      1);
+  std::array<Best, kContactClasses> best{};
+  for (const auto& f : found)
+    for (std::size_t k = 0; k < kContactClasses; ++k)
+      if (f[k].ratio > best[k].ratio) best[k] = f[k];
+  for (std::size_t k = 0; k < kContactClasses; ++k) {
+    current_[k] = best[k].ratio;
+    if (!(best[k].ratio > peak_[k].ratio)) continue;
+    const Index i = c.i[best[k].pair], j = c.j[best[k].pair];
+    const Vec3 d = b.x[j] - b.x[i];
+    const double dist = d.norm(), overlap = b.r[i] + b.r[j] - dist;
+    peak_[k] = {
+        best[k].ratio, overlap, b.r[i] * b.r[j] / (b.r[i] + b.r[j]),       s.stepIndex, s.time,
+        b.id[i],       b.id[j], b.x[i] + (b.r[i] - overlap / 2) / dist * d};
+  }
+}
+
+std::vector<double> HertzValidity::perBody(const Scene& s) {
+  const Bodies& b = s.bodies;
+  const Contacts& c = s.contacts;
+  std::vector<double> out(b.size(), 0.0);
+  if (c.byBody.start.size() != b.size() + 1) return out; // no contact list yet
+  parallelFor(
+      b.size(),
+      [&](std::size_t n) {
+        for (auto e = c.byBody.start[n]; e < c.byBody.start[n + 1]; ++e)
+          out[n] = std::max(out[n], overlapRatio(b, c, Csr::interaction(c.byBody.entry[e])));
+      },
+      1024);
+  return out;
+}
+
+std::string HertzValidity::summary() const {
+  std::map<std::string, std::string> m{{"limit", json::number(kLimit)}};
+  bool exceeded = false;
+  for (std::size_t k = 0; k < kContactClasses; ++k) {
+    const OverlapPeak& p = peak_[k];
+    exceeded |= p.ratio > kLimit;
+    m[std::string("max_") + contactClassName(static_cast<ContactClass>(k))] =
+        p.step < 0
+            ? "null"
+            : json::object(
+                  {{"overlap_over_r_star", json::number(p.ratio)},
+                   {"overlap_m", json::number(p.overlap)},
+                   {"r_star_m", json::number(p.rStar)},
+                   {"step", std::to_string(p.step)},
+                   {"time_s", json::number(p.time)},
+                   {"body_ids", json::array({std::to_string(p.idI), std::to_string(p.idJ)})},
+                   {"position_m", json::array({json::number(p.where.x()), json::number(p.where.y()),
+                                               json::number(p.where.z())})}});
+  }
+  m["exceeded"] = exceeded ? "true" : "false";
+  return json::object(m);
+}
+
+std::optional<std::string> HertzValidity::warning() const {
+  std::string text;
+  for (std::size_t k = 0; k < kContactClasses; ++k) {
+    const OverlapPeak& p = peak_[k];
+    if (!(p.ratio > kLimit)) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%s%s %.3g (bodies %lld-%lld, t = %.4g s)",
+                  text.empty() ? "" : "; ", contactClassName(static_cast<ContactClass>(k)), p.ratio,
+                  static_cast<long long>(p.idI), static_cast<long long>(p.idJ), p.time);
+    text += buf;
+  }
+  if (text.empty()) return std::nullopt;
+  char limit[16];
+  std::snprintf(limit, sizeof limit, "%g", kLimit);
+  return "warning: Hertz contact past its validity (largest overlap / R* above " +
+         std::string(limit) + "): " + text;
+}
+
+} // namespace spall
