@@ -57,6 +57,11 @@ Config Config::fromString(const std::string& text, const std::string& origin) {
   Config c;
   std::istringstream in(text);
   std::string line, section;
+  std::map<std::string, std::string> seen; // section or key -> where it first appeared
+  auto once = [&seen](const std::string& name, const std::string& what, const std::string& where) {
+    const auto [it, fresh] = seen.emplace(name, where);
+    if (!fresh) throw ConfigError(where + ": " + what + " (first at " + it->second + ")");
+  };
   for (int n = 1; std::getline(in, line); ++n) {
     const auto cut = line.find_first_of(";#");
     line = trim(cut == std::string::npos ? line : line.substr(0, cut));
@@ -66,6 +71,9 @@ Config Config::fromString(const std::string& text, const std::string& origin) {
       if (line.back() != ']' || line.size() < 3)
         throw ConfigError(where + ": malformed section header '" + line + "'");
       section = trim(line.substr(1, line.size() - 2));
+      if (section.empty() || section.find_first_of("[]=") != std::string::npos)
+        throw ConfigError(where + ": malformed section header '" + line + "'");
+      once("[" + section + "]", "duplicate section [" + section + "]", where);
       continue;
     }
     const auto eq = line.find('=');
@@ -74,6 +82,7 @@ Config Config::fromString(const std::string& text, const std::string& origin) {
     if (section.empty()) throw ConfigError(where + ": key outside any [section]");
     const std::string key = trim(line.substr(0, eq));
     if (key.empty()) throw ConfigError(where + ": empty key");
+    once(section + "." + key, "duplicate key '" + section + "." + key + "'", where);
     c.setValue(section + "." + key, trim(line.substr(eq + 1)), where);
   }
   return c;
@@ -82,7 +91,8 @@ Config Config::fromString(const std::string& text, const std::string& origin) {
 void Config::set(const std::string& assignment, const std::string& origin) {
   const auto eq = assignment.find('=');
   const std::string key = trim(assignment.substr(0, eq));
-  if (eq == std::string::npos || key.find('.') == std::string::npos || key.front() == '.')
+  if (eq == std::string::npos || key.find('.') == std::string::npos || key.front() == '.' ||
+      key.back() == '.')
     throw ConfigError(origin + ": expected section.key=value, got '" + assignment + "'");
   setValue(key, trim(assignment.substr(eq + 1)), origin);
 }

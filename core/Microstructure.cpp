@@ -2,14 +2,22 @@
 #include "core/Error.hpp"
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace spall {
 
-LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId) {
+namespace {
+std::string shortNumber(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+} // namespace
+
+LatticeReport latticeGeometry(const LatticeSpec& spec) {
   if ((spec.size.array() <= 0).any()) throw ConfigError("lattice box sizes must be positive");
   if (!(spec.porosity >= 0 && spec.porosity < 1))
     throw ConfigError("porosity " + std::to_string(spec.porosity) + " must be in [0, 1)");
-  const Material& mat = scene.material(spec.material);
   LatticeReport rep;
   // MODEL §1: a = cbrt(V / N) from a target count, else a = 2R.
   if (spec.count > 0)
@@ -18,13 +26,24 @@ LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId
     rep.spacing = 2 * spec.radius;
   else
     throw ConfigError("lattice needs a positive particle count or radius");
-  for (int d = 0; d < 3; ++d) {
-    rep.cells[d] = std::max(1, static_cast<int>(std::lround(spec.size[d] / rep.spacing)));
-  }
-  const auto [nx, ny, nz] = rep.cells;
-  rep.sites = static_cast<std::size_t>(nx) * ny * nz;
-  if (rep.sites > 50'000'000) throw ConfigError("lattice would have more than 5e7 sites");
+  // Counts in floating point first: an integer product could wrap past the limit.
+  double sites = 1;
+  for (int d = 0; d < 3; ++d) sites *= std::max(1.0, std::round(spec.size[d] / rep.spacing));
+  if (!(sites <= kMaxLatticeSites))
+    throw ConfigError("lattice: box / spacing gives " + shortNumber(sites) +
+                      " sites, more than the limit of " +
+                      shortNumber(static_cast<double>(kMaxLatticeSites)));
+  for (int d = 0; d < 3; ++d)
+    rep.cells[d] = static_cast<int>(std::max(1.0, std::round(spec.size[d] / rep.spacing)));
+  rep.sites = static_cast<std::size_t>(sites);
   rep.radius = rep.spacing / 2;
+  return rep;
+}
+
+LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId) {
+  const Material& mat = scene.material(spec.material);
+  LatticeReport rep = latticeGeometry(spec);
+  const auto [nx, ny, nz] = rep.cells;
   const double a = rep.spacing;
 
   // MODEL §2: delete the first round(p N) sites of a seeded permutation (nested in p).

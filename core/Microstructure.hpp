@@ -30,6 +30,13 @@ struct LatticeReport {
   std::size_t bonds() const { return bondsByClass[0] + bondsByClass[1] + bondsByClass[2]; }
 };
 
+// Sites above this are refused (the deletion permutation is 32-bit; memory long before that).
+inline constexpr std::size_t kMaxLatticeSites = 50'000'000;
+
+// Spacing, radius, cells and sites of the box without building it; throws ConfigError for a bad
+// specification or a count above kMaxLatticeSites.
+LatticeReport latticeGeometry(const LatticeSpec& spec);
+
 // Appends the block to the scene (bodies and bonds). Body ids are lattice site numbers
 // (ix + nx (iy + ny iz)) offset by firstId, so one seed gives nested microstructures with
 // matching ids. Throws ConfigError for a bad specification.

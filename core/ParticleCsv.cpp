@@ -1,6 +1,8 @@
 #include "core/ParticleCsv.hpp"
 #include "core/Error.hpp"
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -20,39 +22,68 @@ std::vector<std::string> splitCsv(const std::string& line) {
   return out;
 }
 
-// Bonds every pair closer than d, found with a uniform grid of cell size d.
-std::size_t bondNeighbours(Scene& scene, std::size_t first, double d) {
+// Integer cell of p in a grid of cell size d, clamped so that far-flung coordinates cannot
+// overflow (a clamped cell only adds candidates; every pair is still checked by distance).
+Eigen::Matrix<std::int64_t, 3, 1> cellOf(const Vec3& p, double d) {
+  const double lim = 1e15;
+  Eigen::Matrix<std::int64_t, 3, 1> c;
+  for (int k = 0; k < 3; ++k)
+    c[k] = static_cast<std::int64_t>(std::clamp(std::floor(p[k] / d), -lim, lim));
+  return c;
+}
+
+std::int64_t cellKey(const Eigen::Matrix<std::int64_t, 3, 1>& c) {
+  return (c.x() * 73856093) ^ (c.y() * 19349663) ^ (c.z() * 83492791);
+}
+
+// Calls near(k, j) for every j < k of the spheres from `first` on whose centre lies within d of
+// sphere k, using a uniform grid of cell size d.
+template <class F> void forNearPairs(const Scene& scene, std::size_t first, double d, F&& near) {
   const auto& x = scene.bodies.x;
-  auto cellOf = [&](const Vec3& p) {
-    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / d)),
-                           static_cast<int>(std::floor(p.y() / d)),
-                           static_cast<int>(std::floor(p.z() / d)));
-  };
-  auto key = [](const Eigen::Vector3i& c) {
-    return (static_cast<std::int64_t>(c.x()) * 73856093) ^
-           (static_cast<std::int64_t>(c.y()) * 19349663) ^
-           (static_cast<std::int64_t>(c.z()) * 83492791);
-  };
   std::unordered_map<std::int64_t, std::vector<Index>> grid;
-  for (std::size_t k = first; k < x.size(); ++k)
-    grid[key(cellOf(x[k]))].push_back(static_cast<Index>(k));
-  std::size_t n = 0;
   for (std::size_t k = first; k < x.size(); ++k) {
-    const Eigen::Vector3i c = cellOf(x[k]);
-    std::vector<Index> near;
+    const auto c = cellOf(x[k], d);
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
-          const auto it = grid.find(key(c + Eigen::Vector3i(dx, dy, dz)));
+          const auto it = grid.find(cellKey(c + Eigen::Matrix<std::int64_t, 3, 1>(dx, dy, dz)));
           if (it == grid.end()) continue;
           for (Index j : it->second)
-            if (j > static_cast<Index>(k) && (x[j] - x[k]).norm() < d) near.push_back(j);
+            if ((x[j] - x[k]).norm() < d) near(static_cast<Index>(k), j);
         }
-    std::sort(near.begin(), near.end()); // bond order independent of hashing
-    near.erase(std::unique(near.begin(), near.end()), near.end());
-    for (Index j : near) scene.bonds.add(static_cast<Index>(k), j, (x[j] - x[k]).norm()), ++n;
+    grid[cellKey(c)].push_back(static_cast<Index>(k));
   }
-  return n;
+}
+
+// Coincident or nearly coincident centres (closer than kMinCentreDistance times the smaller
+// radius) have no contact normal and produce NaN forces: refused with both ids.
+void rejectCoincident(const Scene& scene, std::size_t first, const std::vector<int>& lines,
+                      const std::string& path) {
+  const Bodies& b = scene.bodies;
+  double rmax = 0;
+  for (std::size_t k = first; k < b.size(); ++k) rmax = std::max(rmax, b.r[k]);
+  forNearPairs(scene, first, kMinCentreDistance * rmax, [&](Index k, Index j) {
+    const double dist = (b.x[k] - b.x[j]).norm();
+    const double lim = kMinCentreDistance * std::min(b.r[k], b.r[j]);
+    if (dist >= lim) return;
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  ":%d: sphere %lld and sphere %lld (line %d) are %.3g m apart, closer than %g "
+                  "times the smaller radius (%.3g m): coincident spheres have no contact normal",
+                  lines[k - first], static_cast<long long>(b.id[k]),
+                  static_cast<long long>(b.id[j]), lines[j - first], dist, kMinCentreDistance, lim);
+    throw ConfigError(path + buf);
+  });
+}
+
+// Bonds every pair closer than d, in an order independent of the hashing.
+std::size_t bondNeighbours(Scene& scene, std::size_t first, double d) {
+  std::vector<std::pair<Index, Index>> pairs;
+  forNearPairs(scene, first, d, [&](Index k, Index j) { pairs.emplace_back(j, k); });
+  std::sort(pairs.begin(), pairs.end());
+  const auto& x = scene.bodies.x;
+  for (const auto& [i, j] : pairs) scene.bonds.add(i, j, (x[j] - x[i]).norm());
+  return pairs.size();
 }
 } // namespace
 
@@ -71,6 +102,7 @@ ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
                         "' (need x,y,z,vx,vy,vz,radius,material,fixed)");
   ParticleCsvReport rep;
   const std::size_t first = scene.bodies.size();
+  std::vector<int> lines; // file line of each sphere, for messages
   for (int ln = 2; std::getline(in, line); ++ln) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto cells = splitCsv(line);
@@ -90,18 +122,23 @@ ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
     b.x = Vec3(v[0], v[1], v[2]);
     b.v = Vec3(v[3], v[4], v[5]);
     b.radius = v[6];
-    b.material = static_cast<std::int32_t>(v[7]);
-    if (b.material != v[7] || b.material < 0 ||
-        static_cast<std::size_t>(b.material) >= scene.materials.size())
+    if (!(v[7] >= 0 && v[7] < static_cast<double>(scene.materials.size())) ||
+        v[7] != std::floor(v[7]))
       throw ConfigError(spec.path + ":" + std::to_string(ln) + ": material " +
                         cells[col["material"]] + " is not defined");
+    b.material = static_cast<std::int32_t>(v[7]);
     const double rho = scene.materials[b.material].rho;
     b.mass = spec.cubeMass ? rho * std::pow(2 * b.radius, 3)
                            : rho * 4.0 / 3.0 * std::numbers::pi * std::pow(b.radius, 3);
+    if (!std::isfinite(b.mass))
+      throw ConfigError(spec.path + ":" + std::to_string(ln) + ": radius " + cells[col["radius"]] +
+                        " gives a mass that is not finite");
     if (v[8] != 0) b.blocked = kBlockAll, b.v.setZero(), ++rep.fixed;
     scene.bodies.add(b);
+    lines.push_back(ln);
     ++rep.particles;
   }
+  rejectCoincident(scene, first, lines, spec.path);
   if (spec.bondDistance > 0) rep.bonds = bondNeighbours(scene, first, spec.bondDistance);
   return rep;
 }

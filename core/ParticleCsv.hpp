@@ -16,6 +16,9 @@ struct ParticleCsvReport {
   std::size_t particles = 0, bonds = 0, fixed = 0;
 };
 
+// Spheres whose centres are closer than this times the smaller radius are refused at load time.
+inline constexpr double kMinCentreDistance = 0.5;
+
 // Throws ConfigError (with file:line) for unreadable files, missing columns or bad values.
 ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec);
 

@@ -11,18 +11,35 @@
 
 namespace spall {
 
+namespace {
+// Steps covering `duration`, checked before the cast: a huge ratio must not wrap, and a duration
+// shorter than one step must not run 0 steps and report "completed".
+std::int64_t stepsFor(double duration, double dt) {
+  const double n = std::ceil(duration / dt - 1e-9);
+  char buf[200];
+  if (!(n >= 1) || !(n <= kMaxSteps)) {
+    std::snprintf(buf, sizeof buf,
+                  "run.duration: %.6g s at dt = %.6g s gives %.3g steps (must be 1 to %.3g)",
+                  duration, dt, duration / dt, kMaxSteps);
+    throw ConfigError(buf);
+  }
+  return static_cast<std::int64_t>(n);
+}
+} // namespace
+
 Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg)
     : cfg_(cfg), progress_(opt.progress) {
   Params run(cfg, "run");
   const int threads =
-      static_cast<int>(run.integer("threads", opt.threads, Range::nonNegative(),
-                                   "worker threads (0: all cores; --threads overrides)"));
+      static_cast<int>(run.integer("threads", opt.threads, Range::closed(0, kMaxThreads),
+                                   "worker threads (0: all cores; --threads "
+                                   "overrides)"));
   threads_ = std::make_unique<ThreadLimit>(opt.threads > 0 ? opt.threads : threads);
   seed_ = static_cast<std::uint64_t>(run.integer("seed", 1, Range::nonNegative(), "random seed"));
   scene_.rng = Rng(seed_);
   scene_.outputDir =
       run.text("output", "out/run", "output directory (created; files in it are replaced)");
-  steps_ = run.integer("steps", 1000, Range::nonNegative(),
+  steps_ = run.integer("steps", 1000, Range::closed(1, kMaxSteps),
                        "number of time steps (if duration not given)");
   if (cfg.has("run.duration"))
     duration_ = run.real("duration", 0, Range::positive(), "simulated time [s]; overrides steps");
@@ -31,10 +48,7 @@ Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg)
   auto plugins = run.words("plugins", "", "plugin libraries to load (paths)");
   plugins.insert(plugins.end(), opt.plugins.begin(), opt.plugins.end());
   for (const auto& p : plugins) reg.loadPlugin(p);
-  readMaterials(cfg, scene_);
-  build_ = buildBodies(cfg, scene_, seed_);
-  buildEngines(cfg, scene_, reg);
-  cfg.checkAllUsed();
+  build_ = buildScene(cfg, scene_, seed_, reg);
 }
 
 void Runner::execute() {
@@ -44,8 +58,7 @@ void Runner::execute() {
     throw ConfigError("cannot create output directory '" + scene_.outputDir + "': " + ec.message());
   const auto t0 = std::chrono::steady_clock::now();
   scene_.setup();
-  const std::int64_t total =
-      duration_ ? static_cast<std::int64_t>(std::ceil(*duration_ / scene_.dt - 1e-9)) : steps_;
+  const std::int64_t total = duration_ ? stepsFor(*duration_, scene_.dt) : steps_;
   const bool tty = progress_ && ::isatty(2);
   auto lastPrint = t0;
   while (scene_.stepIndex < total && !scene_.stopRequested()) {

@@ -12,6 +12,10 @@
 
 namespace spall {
 
+// Limits on derived counts, so a typo cannot wrap an integer or request an endless run.
+inline constexpr double kMaxThreads = 4096;
+inline constexpr double kMaxSteps = 1e12;
+
 struct RunOptions {
   int threads = 0;                  // 0: all cores
   std::vector<std::string> plugins; // extra plugin libraries (--plugin)

@@ -1,8 +1,11 @@
 #include "core/SceneFile.hpp"
 #include "core/Error.hpp"
 #include "core/Json.hpp"
+#include "core/MemoryBudget.hpp"
 #include "core/ParticleCsv.hpp"
 #include "core/Placement.hpp"
+#include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace spall {
@@ -32,6 +35,12 @@ void readMaterials(Config& c, Scene& s) {
 }
 
 namespace {
+std::string brief(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
 std::uint8_t blockedFrom(Params& p) {
   std::uint8_t mask = kFreeDof;
   for (const auto& w :
@@ -50,15 +59,25 @@ std::uint8_t blockedFrom(Params& p) {
   return mask;
 }
 
-Index addSphere(Config& c, Scene& s, const std::string& section) {
+struct SphereSpec {
+  std::string name;
+  BodySpec body;
+  bool touch = false;
+  Vec3 direction;
+  double gap = 0;
+};
+
+SphereSpec readSphere(Config& c, const Scene& s, const std::string& section) {
   Params p(c, section);
-  BodySpec b;
+  SphereSpec out;
+  out.name = section.substr(section.find('.') + 1);
+  BodySpec& b = out.body;
   b.radius = p.requiredReal("radius", Range::positive(), "sphere radius [m]");
   b.x = p.vec3("position", Vec3::Zero(),
                "centre [m] (with touch = true: start of the placement sweep)");
   b.v = p.vec3("velocity", Vec3::Zero(), "initial velocity [m/s]");
-  b.material =
-      static_cast<std::int32_t>(p.integer("material", 0, Range::nonNegative(), "material id"));
+  b.material = static_cast<std::int32_t>(
+      p.integer("material", 0, Range::closed(0, double(s.materials.size()) - 1), "material id"));
   b.group = groupFromName(
       p.choice("group", "indenter", {"indenter", "projectile", "particle"}, "body group"));
   b.blocked = blockedFrom(p);
@@ -66,36 +85,87 @@ Index addSphere(Config& c, Scene& s, const std::string& section) {
   const auto mass =
       p.realOrAuto("mass", Range::positive(), "mass [kg]; auto: solid sphere rho 4/3 pi r^3");
   b.mass = mass.value_or(rho * 4.0 / 3.0 * std::numbers::pi * b.radius * b.radius * b.radius);
-  const bool touch = p.boolean(
-      "touch", false, "move it along `direction` until it touches the sample (zero overlap)");
-  const Vec3 dir = p.vec3("direction", Vec3(0, 0, -1), "placement direction (into the sample)");
-  const double gap = p.real("gap", 0, Range::nonNegative(), "clearance left by the placement [m]");
-  const Index k = s.bodies.add(b);
-  if (touch) placeTouching(s, k, dir, gap);
-  return k;
+  if (!std::isfinite(b.mass) || b.mass <= 0) p.fail("radius", "gives a mass that is not finite");
+  out.touch = p.boolean("touch", false,
+                        "move it along `direction` until it touches the sample (zero overlap)");
+  out.direction = p.vec3("direction", Vec3(0, 0, -1), "placement direction (into the sample)");
+  if (!(out.direction.norm() > 0) || !std::isfinite(out.direction.norm()))
+    p.fail("direction", "must be a non-zero vector");
+  out.gap = p.real("gap", 0, Range::nonNegative(), "clearance left by the placement [m]");
+  return out;
+}
+
+LatticeSpec readLattice(Config& c, const Scene& s, std::uint64_t seed) {
+  Params p(c, "lattice");
+  LatticeSpec L;
+  L.origin = p.vec3("origin", Vec3::Zero(), "lower corner of the box [m]");
+  L.size = p.vec3("size", L.size, "box Lx Ly Lz [m]");
+  if (!(L.size.minCoeff() > 0)) p.fail("size", "box sides must be positive");
+  L.count = p.integer("count", 0, Range::closed(0, double(kMaxLatticeSites)),
+                      "target particle count of the dense box (or give radius)");
+  L.radius = p.real("radius", 0, Range::nonNegative(), "particle radius [m] (used when count = 0)");
+  if (L.count == 0 && L.radius == 0) p.fail("radius", "give lattice.radius or lattice.count");
+  if (L.count == 0 && 2 * L.radius > L.size.minCoeff())
+    p.fail("radius", "particle diameter " + brief(2 * L.radius) +
+                         " m is larger than the smallest box side " + brief(L.size.minCoeff()) +
+                         " m");
+  L.porosity =
+      p.real("porosity", 0, Range::halfOpen(0, 1), "porosity: fraction of sites deleted [-]");
+  L.seed = static_cast<std::uint64_t>(p.integer("seed", static_cast<std::int64_t>(seed),
+                                                Range::nonNegative(),
+                                                "deletion seed (default: run.seed)"));
+  L.material = static_cast<std::int32_t>(
+      p.integer("material", 0, Range::closed(0, double(s.materials.size()) - 1), "material id"));
+  L.bonds = p.boolean("bonds", true, "bond every pair of the 26 lattice neighbours");
+  return L;
+}
+
+// An indenter or projectile whose radius exceeds the sample's lateral side only meets its edges
+// (a diameter somewhat above the side is usual for small indentation samples).
+void checkToolFitsBox(Config& c, const SphereSpec& t, const LatticeSpec& L) {
+  if (t.body.group == BodyGroup::Particle) return;
+  const double side = std::min(L.size.x(), L.size.y());
+  if (t.body.radius > side)
+    c.fail("sphere." + t.name + ".radius",
+           "radius " + brief(t.body.radius) + " m of this " + groupName(t.body.group) +
+               " is larger than the [lattice] box (side " + brief(side) + " m)");
 }
 } // namespace
 
-BuildReport buildBodies(Config& c, Scene& s, std::uint64_t seed) {
+BuildReport buildScene(Config& c, Scene& s, std::uint64_t seed, const Registry& r) {
+  // Every key is read and checked before the first body is built, so a misspelt section or key
+  // is reported as such and not as a consequence of a default.
+  readMaterials(c, s);
+  std::optional<LatticeSpec> lattice;
+  if (c.hasSection("lattice")) lattice = readLattice(c, s, seed);
+  std::optional<ParticleCsvSpec> csv;
+  if (c.hasSection("particles_csv")) {
+    Params p(c, "particles_csv");
+    ParticleCsvSpec spec;
+    spec.path = p.text("file", "", "CSV with x,y,z,vx,vy,vz,radius,material,fixed");
+    spec.bondDistance = p.real("bond_distance", 0, Range::nonNegative(),
+                               "bond pairs closer than this [m]; 0: none");
+    spec.cubeMass = p.boolean("cube_mass", false,
+                              "mass rho (2r)^3 (lattice convention) instead of a solid sphere");
+    if (spec.path.empty()) p.fail("file", "missing file name");
+    csv = spec;
+  }
+  std::vector<SphereSpec> spheres;
+  for (const auto& sec : c.sectionsWithPrefix("sphere.")) {
+    spheres.push_back(readSphere(c, s, sec));
+    if (lattice) checkToolFitsBox(c, spheres.back(), *lattice);
+  }
+  if (!lattice && !csv && spheres.empty())
+    throw ConfigError("the scene has no bodies: add [lattice], [particles_csv] or [sphere.NAME]");
+  buildEngines(c, s, r);
+  c.checkAllUsed();
+
   BuildReport rep;
-  if (c.hasSection("lattice")) {
-    Params p(c, "lattice");
-    LatticeSpec L;
-    L.origin = p.vec3("origin", Vec3::Zero(), "lower corner of the box [m]");
-    L.size = p.vec3("size", L.size, "box Lx Ly Lz [m]");
-    L.count = p.integer("count", 0, Range::nonNegative(),
-                        "target particle count of the dense box (or give radius)");
-    L.radius =
-        p.real("radius", 0, Range::nonNegative(), "particle radius [m] (used when count = 0)");
-    L.porosity =
-        p.real("porosity", 0, Range::halfOpen(0, 1), "porosity: fraction of sites deleted [-]");
-    L.seed = static_cast<std::uint64_t>(p.integer("seed", static_cast<std::int64_t>(seed),
-                                                  Range::nonNegative(),
-                                                  "deletion seed (default: run.seed)"));
-    L.material =
-        static_cast<std::int32_t>(p.integer("material", 0, Range::nonNegative(), "material id"));
-    L.bonds = p.boolean("bonds", true, "bond every pair of the 26 lattice neighbours");
-    const LatticeReport r = buildLattice(s, L);
+  if (lattice) {
+    const LatticeReport geometry = latticeGeometry(*lattice);
+    const double bonds = lattice->bonds ? 13.0 * static_cast<double>(geometry.sites) : 0.0;
+    checkMemory(static_cast<double>(geometry.sites), bonds, "the [lattice] block");
+    const LatticeReport r = buildLattice(s, *lattice);
     rep.lattice = r;
     rep.summary["lattice"] = json::object(
         {{"cells", json::array({std::to_string(r.cells[0]), std::to_string(r.cells[1]),
@@ -109,24 +179,17 @@ BuildReport buildBodies(Config& c, Scene& s, std::uint64_t seed) {
           json::array({std::to_string(r.bondsByClass[0]), std::to_string(r.bondsByClass[1]),
                        std::to_string(r.bondsByClass[2])})}});
   }
-  if (c.hasSection("particles_csv")) {
-    Params p(c, "particles_csv");
-    ParticleCsvSpec spec;
-    spec.path = p.text("file", "", "CSV with x,y,z,vx,vy,vz,radius,material,fixed");
-    spec.bondDistance = p.real("bond_distance", 0, Range::nonNegative(),
-                               "bond pairs closer than this [m]; 0: none");
-    spec.cubeMass = p.boolean("cube_mass", false,
-                              "mass rho (2r)^3 (lattice convention) instead of a solid sphere");
-    if (spec.path.empty()) p.fail("file", "missing file name");
-    const auto r = loadParticleCsv(s, spec);
+  if (csv) {
+    const auto r = loadParticleCsv(s, *csv);
     rep.summary["particles_csv"] = json::object({{"particles", std::to_string(r.particles)},
                                                  {"bonds", std::to_string(r.bonds)},
                                                  {"fixed", std::to_string(r.fixed)}});
   }
-  for (const auto& sec : c.sectionsWithPrefix("sphere."))
-    rep.spheres[sec.substr(7)] = addSphere(c, s, sec);
-  if (s.bodies.size() == 0)
-    throw ConfigError("the scene has no bodies: add [lattice], [particles_csv] or [sphere.NAME]");
+  for (const SphereSpec& sp : spheres) {
+    const Index k = s.bodies.add(sp.body);
+    if (sp.touch) placeTouching(s, k, sp.direction, sp.gap);
+    rep.spheres[sp.name] = k;
+  }
   return rep;
 }
 
@@ -135,7 +198,16 @@ std::vector<EngineEntry> engineList(Config& c) {
   for (const auto& item : c.words("engines.list", "", "ordered engine list: type or type:label")) {
     const auto colon = item.find(':');
     const std::string type = item.substr(0, colon);
-    out.push_back({type, colon == std::string::npos ? type : item.substr(colon + 1)});
+    const std::string label = colon == std::string::npos ? type : item.substr(colon + 1);
+    if (type.empty() || label.empty() || label.find_first_of(":.[]") != std::string::npos)
+      c.fail("engines.list", "'" + item + "' is not type or type:label");
+    for (const auto& e : out)
+      if (e.label == label)
+        c.fail("engines.list", "'" + label +
+                                   "' is listed twice (its forces or files would be doubled); "
+                                   "give each copy its own label, e.g. " +
+                                   type + ":" + label + "2");
+    out.push_back({type, label});
   }
   return out;
 }

@@ -22,12 +22,13 @@ struct BuildReport {
 };
 
 void readMaterials(Config& c, Scene& s);
-// Bodies and bonds from the generator sections (materials must be read first).
-BuildReport buildBodies(Config& c, Scene& s, std::uint64_t seed);
+// Materials, engines, then bodies and bonds from the generator sections. Every key is read and
+// checked (unknown keys, types, ranges, cross-key rules) before any body is built.
+BuildReport buildScene(Config& c, Scene& s, std::uint64_t seed, const Registry& r);
 struct EngineEntry {
   std::string type, label; // label names the parameter section (= type unless "type:label")
 };
-// The entries of engines.list, in order.
+// The entries of engines.list, in order; a label listed twice is an error.
 std::vector<EngineEntry> engineList(Config& c);
 // Creates the engines of engines.list ("type" or "type:label"; parameters in section label).
 void buildEngines(Config& c, Scene& s, const Registry& r);

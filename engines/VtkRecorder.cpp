@@ -118,7 +118,8 @@ struct VtkRecorder::Impl {
   // arena tasks always get a thread of their own (TBB's mandatory concurrency).
   tbb::task_arena arena{1, 0};
   tbb::task_group tasks;
-  fs::path root;                                          // the run directory
+  fs::path root;                      // the run directory
+  std::string particlesPvd, bondsPvd; // file names; a labelled copy's carry its label
   std::vector<std::pair<double, std::string>> pvdP, pvdB; // touched only by the writer task
   std::atomic<bool> failed{false};
   std::exception_ptr error; // set by the task before `failed`
@@ -196,7 +197,7 @@ void VtkRecorder::Impl::write(BondMode mode, const std::string& dir,
   }
   // The .pvd is rewritten only after its frame exists, so it is always valid and complete.
   pvdP.emplace_back(s.time, dir + "/" + name);
-  writeFileAtomically((root / "particles.pvd").string(), pvdText(pvdP));
+  writeFileAtomically((root / particlesPvd).string(), pvdText(pvdP));
   if (mode == BondMode::None) return;
 
   const std::size_t nb =
@@ -232,20 +233,27 @@ void VtkRecorder::Impl::write(BondMode mode, const std::string& dir,
     writeVtp(pd, (root / dir / name).string(), compression);
   }
   pvdB.emplace_back(s.time, dir + "/" + name);
-  writeFileAtomically((root / "bonds.pvd").string(), pvdText(pvdB));
+  writeFileAtomically((root / bondsPvd).string(), pvdText(pvdB));
 }
 
 VtkRecorder::VtkRecorder(Params& p) : impl_(std::make_unique<Impl>()) {
   interval_ = p.integer("interval", 1000, Range::closed(1, std::numeric_limits<double>::infinity()),
                         "steps between VTK frames (frames are also written at setup and at the "
                         "end of the run)");
-  dir_ = p.text("dir", "vtk",
+  dir_ = p.text("dir", p.section() == "vtk_recorder" ? "vtk" : p.section(),
                 "subdirectory of the run directory for the .vtp frames (particles.pvd and "
-                "bonds.pvd go in the run directory)");
+                "bonds.pvd go in the run directory; a labelled copy's default directory and .pvd "
+                "prefix are its label)");
   // The .pvd refers to frames by relative path inside an XML attribute.
-  if (dir_.empty() || fs::path(dir_).is_absolute() ||
+  // It must stay inside the run directory, and another recorder's files must not be replaced.
+  const fs::path rel = fs::path(dir_).lexically_normal();
+  if (dir_.empty() || rel.is_absolute() || *rel.begin() == ".." || rel == "." ||
       dir_.find_first_of("\"&<>") != std::string::npos)
-    p.fail("dir", "'" + dir_ + "' must be a relative directory name without \" & < >");
+    p.fail("dir",
+           "'" + dir_ + "' must be a sub-directory inside the run directory, without .. \" & < >");
+  const std::string prefix = p.section() == "vtk_recorder" ? "" : p.section() + "_";
+  impl_->particlesPvd = prefix + "particles.pvd";
+  impl_->bondsPvd = prefix + "bonds.pvd";
   const auto b = p.choice("bonds", "all", {"all", "broken", "none"},
                           "bonds written as line cells: all, only broken ones, or no bond files");
   bonds_ = b == "all" ? BondMode::All : b == "broken" ? BondMode::Broken : BondMode::None;

@@ -32,10 +32,7 @@ inline std::unique_ptr<Scene> sceneFromIni(const std::string& ini, bool setup = 
   Config c = Config::fromString(ini, "test");
   auto s = std::make_unique<Scene>();
   s->outputDir = freshDir("scene").string();
-  readMaterials(c, *s);
-  buildBodies(c, *s, seed);
-  buildEngines(c, *s, Registry::global());
-  c.checkAllUsed();
+  buildScene(c, *s, seed, Registry::global());
   if (setup) s->setup();
   return s;
 }

@@ -4,6 +4,7 @@
 #include "core/Error.hpp"
 #include "engines/Integrator.hpp"
 #include <catch2/catch.hpp>
+#include <fstream>
 
 using namespace spall;
 using Catch::Matchers::Contains;
@@ -51,9 +52,10 @@ TEST_CASE("a wrong type is an error") {
 }
 
 TEST_CASE("an out-of-range value is an error") {
-  CHECK_THAT(errorOf(std::string(kBase) + "[lattice]\nporosity = 1.2\n"),
+  const std::string box = "[engines]\nlist = rk4\n[lattice]\nsize = 464e-9 464e-9 464e-9\n";
+  CHECK_THAT(errorOf(box + "radius = 58e-9\nporosity = 1.2\n"),
              Contains("lattice.porosity") && Contains("out of range"));
-  CHECK_THAT(errorOf(std::string(kBase) + "[lattice]\nradius = -1\n"), Contains("out of range"));
+  CHECK_THAT(errorOf(box + "radius = -1\n"), Contains("out of range"));
 }
 
 TEST_CASE("a missing file is an error") {
@@ -74,4 +76,63 @@ TEST_CASE("a time step above the critical estimate is refused with the estimate"
   CHECK_THAT(msg, Contains("above the critical time step estimate"));
   CHECK_NOTHROW(test::sceneFromIni(std::string(kBase) + "[rk4]\ndt = " +
                                    std::to_string(2 * crit * 1e12) + "e-12\nforce_dt = true\n"));
+}
+
+TEST_CASE("duplicate keys and sections in one file are errors naming both lines") {
+  CHECK_THAT(errorOf(std::string(kBase) + "[lattice]\nporosity = 0.1\n"),
+             Contains("duplicate section [lattice]") && Contains("first at test:2"));
+  CHECK_THAT(errorOf("[sphere.a]\nradius = 1e-7\nradius = 2e-7\n[engines]\nlist = rk4\n"),
+             Contains("test:3: duplicate key 'sphere.a.radius'"));
+  // A later layer (preset, --set) overriding a key is not a duplicate.
+  Config c = Config::fromString("[a]\nx = 1\n", "file");
+  c.set("a.x=2");
+  CHECK(c.real("a.x", 0, Range::any(), "") == 2);
+}
+
+TEST_CASE("unknown keys are reported before any body is built") {
+  // The misspelt section would otherwise surface as the lattice's own error (radius too big).
+  CHECK_THAT(errorOf(std::string(kBase) + "[latice]\nradius = 1e-8\n"),
+             Contains("unknown key 'latice.radius'"));
+}
+
+TEST_CASE("cross-key rules: radius vs box, tool vs box, zero direction") {
+  CHECK_THAT(errorOf("[lattice]\nsize = 464e-9 464e-9 464e-9\nradius = 1e-6\n[engines]\n"
+                     "list = rk4\n"),
+             Contains("lattice.radius") && Contains("larger than the smallest box side"));
+  CHECK_THAT(errorOf(std::string(kBase) + "[sphere.tip]\nradius = 5e-7\n"),
+             Contains("sphere.tip.radius") && Contains("larger than the [lattice] box"));
+  CHECK_THAT(errorOf(std::string(kBase) + "[sphere.tip]\nradius = 1e-7\ndirection = 0 0 0\n"),
+             Contains("sphere.tip.direction") && Contains("non-zero"));
+}
+
+TEST_CASE("an engine listed twice is an error unless each copy has its own label") {
+  const std::string base = "[sphere.a]\nradius = 1e-7\n[engines]\n";
+  CHECK_THAT(errorOf(base + "list = hertz_law hertz_law rk4\n"),
+             Contains("'hertz_law' is listed twice"));
+  CHECK_THAT(errorOf(base + "list = hertz_law:a hertz_law:a rk4\n"),
+             Contains("'a' is listed twice"));
+  CHECK(errorOf(base + "list = collider hertz_law:a hertz_law:b rk4\n[rk4]\ndt = 1e-12\n") == "");
+}
+
+TEST_CASE("a recorder directory must stay inside the run directory") {
+  const std::string base =
+      "[sphere.a]\nradius = 1e-7\n[engines]\nlist = rk4 vtk_recorder\n[rk4]\ndt = 1e-12\n";
+  for (const char* dir : {"../x", "a/../../x", "/tmp/x", ".", "a/.."})
+    CHECK_THAT(errorOf(base + "[vtk_recorder]\ndir = " + dir + "\n"),
+               Contains("vtk_recorder.dir") && Contains("inside the run directory"));
+  CHECK(errorOf(base + "[vtk_recorder]\ndir = frames/a\n") == "");
+}
+
+TEST_CASE("coincident spheres in a particles CSV are refused with both ids") {
+  const auto dir = test::freshDir("coincident");
+  const auto csv = (dir / "p.csv").string();
+  std::ofstream(csv) << "x,y,z,vx,vy,vz,radius,material,fixed\n0,0,0,0,0,0,1e-7,0,0\n"
+                        "3e-7,0,0,0,0,0,1e-7,0,0\n3e-7,0,4e-8,0,0,0,1e-7,0,0\n";
+  const std::string ini =
+      "[particles_csv]\nfile = " + csv + "\n[engines]\nlist = rk4\n[rk4]\ndt = 1e-12\n";
+  CHECK_THAT(errorOf(ini), Contains("p.csv:4: sphere 2 and sphere 1 (line 3)") &&
+                               Contains("closer than 0.5 times the smaller radius"));
+  std::ofstream(csv) << "x,y,z,vx,vy,vz,radius,material,fixed\n0,0,0,0,0,0,1e-7,0,0\n"
+                        "6e-8,0,0,0,0,0,1e-7,0,0\n";
+  CHECK(errorOf(ini) == ""); // 0.6 radii apart: a deep overlap, but a normal exists
 }

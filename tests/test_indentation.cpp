@@ -22,15 +22,18 @@ namespace {
 using test::freshDir;
 
 // A tiny porous block (7 x 7 x 5 sites of R = 58 nm) under the sapphire sphere of MODEL §9,
-// centred over the middle column; `extra` adds or overrides sections.
-std::string scene(const fs::path& out, const std::string& extra) {
-  return "[run]\noutput = " + out.string() +
-         "\n[material.1]\nE = 345e9\nnu = 0.29\nrho = 3980\n"
-         "[lattice]\nsize = 0.812e-6 0.812e-6 0.58e-6\nradius = 58e-9\nporosity = 0.05\n"
-         "[sphere.indenter]\ngroup = indenter\nmaterial = 1\nradius = 500e-9\n"
-         "position = 0.406e-6 0.406e-6 2e-6\ntouch = true\nblocked = x y\n"
-         "[boundary_conditions]\nfix = sides bottom\n" +
-         extra;
+// centred over the middle column; `extra` (a later layer) adds or overrides keys.
+Config scene(const fs::path& out, const std::string& extra) {
+  Config c = Config::fromString(
+      "[run]\noutput = " + out.string() +
+          "\n[material.1]\nE = 345e9\nnu = 0.29\nrho = 3980\n"
+          "[lattice]\nsize = 0.812e-6 0.812e-6 0.58e-6\nradius = 58e-9\nporosity = 0.05\n"
+          "[sphere.indenter]\ngroup = indenter\nmaterial = 1\nradius = 500e-9\n"
+          "position = 0.406e-6 0.406e-6 2e-6\ntouch = true\nblocked = x y\n"
+          "[boundary_conditions]\nfix = sides bottom\n",
+      "test");
+  c.merge(Config::fromString(extra, "test extra"));
+  return c;
 }
 
 const char* kForceEngines = "[engines]\nlist = boundary_conditions collider bond_force hertz_law "
@@ -134,12 +137,11 @@ TEST_CASE("end-to-end nanoindentation: loading, recovery on unloading, finite E 
           "[indent]") {
   const auto out = freshDir("e2e");
   // 3 increments of 1/3 mN (2 ns ramps, 1 ns holds), 3 ns at P_max, 2 unloading increments.
-  Config cfg = Config::fromString(
+  Config cfg =
       scene(out, std::string(kForceEngines) +
                      "[indenter_load]\np_max = 1e-3\nincrements = 3\nunload_increments = 2\n"
                      "ramp_time = 2e-9\nhold_time = 1e-9\nmax_hold_time = 3e-9\n"
-                     "[run]\nduration = 20e-9\n"),
-      "test");
+                     "[run]\nduration = 20e-9\n");
   Runner run(cfg, RunOptions{0, {}, false});
   run.execute();
   const Scene& s = run.scene();
@@ -182,7 +184,7 @@ TEST_CASE("the controller stops the run when the indenter loses contact", "[inde
                                "unload_increments = 1\nramp_time = 0.5e-9\nhold_time = 3e-9\n"
                                "max_hold_time = 1e-9\n[run]\nduration = 10e-9\n";
   SECTION("after_contact_loss = stop") {
-    Config cfg = Config::fromString(scene(out, std::string(kForceEngines) + schedule), "test");
+    Config cfg = scene(out, std::string(kForceEngines) + schedule);
     Runner run(cfg, RunOptions{0, {}, false});
     run.execute();
     const Scene& s = run.scene();
@@ -200,10 +202,9 @@ TEST_CASE("the controller stops the run when the indenter loses contact", "[inde
     CHECK(rows.back().reaction == 0);
   }
   SECTION("after_contact_loss = hold keeps the indenter in place to the end of the schedule") {
-    Config cfg = Config::fromString(scene(out, std::string(kForceEngines) + schedule +
-                                                   "[indenter_controller]\n"
-                                                   "after_contact_loss = hold\n"),
-                                    "test");
+    Config cfg = scene(out, std::string(kForceEngines) + schedule +
+                                "[indenter_controller]\n"
+                                "after_contact_loss = hold\n");
     Runner run(cfg, RunOptions{0, {}, false});
     run.execute();
     const Scene& s = run.scene();
@@ -216,13 +217,11 @@ TEST_CASE("the controller stops the run when the indenter loses contact", "[inde
 
 TEST_CASE("depth control follows the prescribed h(t) and measures the reaction", "[indent]") {
   const auto out = freshDir("depth");
-  Config cfg = Config::fromString(
-      scene(out, "[engines]\nlist = boundary_conditions collider bond_force hertz_law "
-                 "local_damper rk4 indenter_controller energy_tracker\n"
-                 "[indenter_controller]\nmode = depth\ndepth_max = 4e-9\nrate = 2\n"
-                 "hold_time = 1e-9\ninterval = 20\nafter_contact_loss = hold\n"
-                 "[energy_tracker]\ninterval = 20\n[run]\nduration = 6e-9\n"),
-      "test");
+  Config cfg = scene(out, "[engines]\nlist = boundary_conditions collider bond_force hertz_law "
+                          "local_damper rk4 indenter_controller energy_tracker\n"
+                          "[indenter_controller]\nmode = depth\ndepth_max = 4e-9\nrate = 2\n"
+                          "hold_time = 1e-9\ninterval = 20\nafter_contact_loss = hold\n"
+                          "[energy_tracker]\ninterval = 20\n[run]\nduration = 6e-9\n");
   Runner run(cfg, RunOptions{0, {}, false});
   run.execute();
   const auto* ctrl = run.scene().find<IndenterController>();
