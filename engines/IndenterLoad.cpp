@@ -2,6 +2,7 @@
 #include "core/Error.hpp"
 #include "core/Json.hpp"
 #include "core/Scene.hpp"
+#include "engines/Integrator.hpp"
 #include <algorithm>
 #include <cmath>
 
@@ -39,23 +40,62 @@ IndenterLoad::IndenterLoad(Params& p) {
   schedule_.pMax = p.real("p_max", 2e-3, Range::positive(), "maximum load P_max [N]");
   schedule_.increments = static_cast<int>(
       p.integer("increments", 4, Range::closed(1, 1e6), "loading increments to p_max"));
-  schedule_.ramp = p.real("ramp_time", 1.6e-9, Range::positive(),
-                          "linear ramp of each increment [s] (MODEL §9: about an indenter period)");
-  schedule_.hold =
-      p.real("hold_time", 2.4e-9, Range::nonNegative(), "hold after each increment [s]");
-  schedule_.maxHold =
-      p.real("max_hold_time", 4e-9, Range::nonNegative(), "hold at p_max before unloading [s]");
   schedule_.unloadIncrements = static_cast<int>(
       p.integer("unload_increments", 8, Range::closed(1, 1e6),
                 "unloading increments to zero (small steps excite little oscillation in the "
                 "stiffness fit window)"));
+  const bool inSteps =
+      p.choice("schedule", "time", {"time", "steps"},
+               "durations of ramps and holds: time = in seconds (ramp_time, hold_time, "
+               "max_hold_time; the converged default), steps = in time steps (ramp_steps, "
+               "hold_steps, max_hold_steps; the thesis's procedure, needs a fixed dt)") == "steps";
+  // Each duration has one key in the chosen unit; a key of the other unit is an error.
+  const char* other[3][2] = {{"ramp_time", "ramp_steps"},
+                             {"hold_time", "hold_steps"},
+                             {"max_hold_time", "max_hold_steps"}};
+  for (const auto& o : other)
+    if (p.config().has(p.key(o[inSteps ? 0 : 1])))
+      p.fail(o[inSteps ? 0 : 1], std::string("applies to schedule = ") +
+                                     (inSteps ? "time; give " : "steps; give ") + o[inSteps]);
+  if (inSteps) {
+    steps_ = StepCounts{
+        p.integer("ramp_steps", 1000, Range::closed(1, 1e12), "time steps of each linear ramp"),
+        p.integer("hold_steps", 1500, Range::closed(0, 1e12),
+                  "time steps of the hold after each increment"),
+        p.integer("max_hold_steps", 2500, Range::closed(0, 1e12),
+                  "time steps of the hold at p_max before unloading")};
+  } else {
+    schedule_.ramp =
+        p.real("ramp_time", 1.6e-9, Range::positive(),
+               "linear ramp of each increment [s] (MODEL §9: about an indenter period)");
+    schedule_.hold =
+        p.real("hold_time", 2.4e-9, Range::nonNegative(), "hold after each increment [s]");
+    schedule_.maxHold =
+        p.real("max_hold_time", 4e-9, Range::nonNegative(), "hold at p_max before unloading [s]");
+  }
   const Vec3 d = p.vec3("direction", Vec3(0, 0, -1), "direction of the load (into the sample)");
   if (!(d.norm() > 0)) p.fail("direction", "must not be the zero vector");
   dir_ = d.normalized();
 }
 
+std::optional<std::int64_t> IndenterLoad::scheduleSteps() const {
+  if (!steps_) return std::nullopt;
+  const std::int64_t n = schedule_.increments, u = schedule_.unloadIncrements;
+  return n * steps_->ramp + (n - 1) * steps_->hold + steps_->maxHold +
+         u * (steps_->ramp + steps_->hold);
+}
+
 void IndenterLoad::setup(Scene& s) {
   indenter_ = s.bodies.unique(BodyGroup::Indenter, label());
+  if (!steps_) return;
+  const auto* integrator = s.find<Integrator>();
+  const auto dt = integrator ? integrator->givenStep() : std::nullopt;
+  if (!dt)
+    throw ConfigError(label() + ".schedule = steps counts time steps of a fixed length: give the "
+                                "integrator's dt (the thesis: below 1e-12 s), not dt = auto");
+  schedule_.ramp = static_cast<double>(steps_->ramp) * *dt;
+  schedule_.hold = static_cast<double>(steps_->hold) * *dt;
+  schedule_.maxHold = static_cast<double>(steps_->maxHold) * *dt;
 }
 
 void IndenterLoad::addForces(const Scene& s, const State& st, Vec3* f) {
@@ -69,6 +109,11 @@ void IndenterLoad::addForces(const Scene& s, const State& st, Vec3* f) {
 
 void IndenterLoad::reportSummary(const Scene&, std::map<std::string, std::string>& out) const {
   out["load_p_max_N"] = json::number(schedule_.pMax);
+  out["load_schedule"] = json::quote(steps_ ? "steps" : "time");
+  if (steps_) out["load_schedule_steps"] = std::to_string(*scheduleSteps());
+  // Rate of each loading ramp: p_max / increments over ramp_time (MODEL §9: grows with p_max).
+  out["load_ramp_rate_N_per_s"] =
+      json::number(schedule_.pMax / schedule_.increments / schedule_.ramp);
   out["load_schedule_end_s"] = json::number(endTime());
   out["load_external_work_J"] = json::number(work_);
 }

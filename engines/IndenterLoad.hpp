@@ -4,11 +4,15 @@
 //   load in `increments` equal steps to p_max, each ramped linearly over ramp_time then held for
 //   hold_time; the hold at p_max lasts max_hold_time instead; unload in `unload_increments` equal
 //   steps with the same ramp and hold, ending with a hold at zero.
+// schedule = time (default) gives the durations in seconds; schedule = steps gives them as counts
+// of time steps (ramp_steps, hold_steps, max_hold_steps), the thesis's own procedure ("a set
+// number of time steps ... irrespective of the load", 6.2.1), which needs a fixed integrator dt.
 // The force P(t) * direction acts on the unique body of group "indenter". The work it does,
 // integral of F.v over the free components, is integrated with the integrator's evaluation weights
 // and reported as EnergyLedger::externalWork["external"].
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
+#include <optional>
 
 namespace spall {
 
@@ -36,6 +40,8 @@ public:
   }
   void reportSummary(const Scene&, std::map<std::string, std::string>& out) const override;
 
+  // Total time steps of the schedule when given in steps (schedule = steps), else nullopt.
+  std::optional<std::int64_t> scheduleSteps() const;
   double load(double t) const { return schedule_.load(t); }
   double endTime() const { return schedule_.endTime(); }
   bool unloading(double t) const { return t > schedule_.unloadStart(); }
@@ -44,6 +50,10 @@ public:
   Index indenter() const { return indenter_; }
 
 private:
+  struct StepCounts {
+    std::int64_t ramp, hold, maxHold;
+  };
+  std::optional<StepCounts> steps_; // schedule = steps: durations set from dt at setup
   LoadSchedule schedule_;
   Vec3 dir_;
   Index indenter_ = -1;

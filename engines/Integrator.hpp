@@ -16,6 +16,8 @@ public:
   void setup(Scene& s) override;
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
   double criticalStep() const { return dtCrit_; }
+  // The time step given in the configuration (nullopt for dt = auto); known before setup.
+  std::optional<double> givenStep() const { return dtGiven_; }
 
 protected:
   // Acceleration with blocked components zeroed: a blocked component keeps its velocity.

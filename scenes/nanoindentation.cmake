@@ -7,6 +7,8 @@ spall_embed_text(${_emb}/NanoindentationDefault.hpp kNanoindentationDefault
                  ${_ni}/presets/nanoindentation_default.ini)
 spall_embed_text(${_emb}/NanoindentationThesis.hpp kNanoindentationThesis
                  ${_ni}/presets/nanoindentation_thesis.ini)
+spall_embed_text(${_emb}/NanoindentationThesisProcedure.hpp kNanoindentationThesisProcedure
+                 ${_ni}/presets/nanoindentation_thesis_procedure.ini)
 spall_embed_text(${_emb}/NanoindentationSmoke.hpp kNanoindentationSmoke
                  ${_ni}/presets/nanoindentation_smoke.ini)
 add_executable(spall-nanoindent ${_ni}/nanoindentation.cpp)

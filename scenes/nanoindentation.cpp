@@ -5,6 +5,7 @@
 #include "NanoindentationDefault.hpp"
 #include "NanoindentationSmoke.hpp"
 #include "NanoindentationThesis.hpp"
+#include "NanoindentationThesisProcedure.hpp"
 #include "OliverPharr.hpp"
 #include "core/Json.hpp"
 #include "core/Scene.hpp"
@@ -15,6 +16,8 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <string>
+#include <utility>
 
 using namespace spall;
 namespace op = spall::analysis;
@@ -22,14 +25,16 @@ namespace op = spall::analysis;
 namespace {
 
 const char* kUsage =
-    "spall-nanoindent [scene.ini] [--preset default|thesis|smoke] [--set section.key=value]...\n"
+    "spall-nanoindent [scene.ini] [--preset default|thesis|thesis_procedure|thesis_full_procedure|"
+    "smoke]\n  [--set section.key=value]...\n"
     "Force-controlled (or depth-controlled) nanoindentation of a porous bonded YSZ block by a\n"
     "sapphire sphere; writes ph.csv, ruptures.csv, energy.csv, vtk/ and summary.json with the\n"
     "Oliver-Pharr results (E_r, E_s, H, S, h_max, h_f, h_c, A) into run.output.";
 
-// End of the indentation schedule, from the engines' own parameter reading on a copy of the
-// configuration (one source of truth for the defaults). nullopt without a controller.
-std::optional<double> scheduleEnd(Config cfg) {
+// Length of the indentation schedule, from the engines' own parameter reading on a copy of the
+// configuration (one source of truth for the defaults): run.duration [s], or run.steps when the
+// load schedule is given in time steps. nullopt without a controller.
+std::optional<std::pair<std::string, std::string>> scheduleLength(Config cfg) {
   std::string controller, load;
   for (const auto& e : engineList(cfg)) {
     if (e.type == "indenter_controller") controller = e.label;
@@ -38,10 +43,13 @@ std::optional<double> scheduleEnd(Config cfg) {
   if (controller.empty()) return std::nullopt;
   Params pc(cfg, controller);
   const IndenterController c(pc);
-  if (c.mode() == IndenterController::Mode::Depth) return c.depthScheduleEnd();
+  if (c.mode() == IndenterController::Mode::Depth)
+    return std::pair{"run.duration", json::number(c.depthScheduleEnd())};
   if (load.empty()) return std::nullopt; // the controller's setup reports the missing engine
   Params pl(cfg, load);
-  return IndenterLoad(pl).endTime();
+  const IndenterLoad l(pl);
+  if (const auto steps = l.scheduleSteps()) return std::pair{"run.steps", std::to_string(*steps)};
+  return std::pair{"run.duration", json::number(l.endTime())};
 }
 
 op::OliverPharrOptions readAnalysisOptions(Config& cfg) {
@@ -76,17 +84,23 @@ void takeMaterials(const Scene& s, Index ind, op::OliverPharrOptions& o) {
 }
 
 int run(int argc, char** argv) {
-  const std::map<std::string, std::string> presets{{"default", kNanoindentationDefault},
-                                                   {"thesis", kNanoindentationThesis},
-                                                   {"smoke", kNanoindentationSmoke}};
+  // thesis_full_procedure: the thesis's domain under the thesis's procedure, in its own directory.
+  const std::map<std::string, std::string> presets{
+      {"default", kNanoindentationDefault},
+      {"thesis", kNanoindentationThesis},
+      {"thesis_procedure", kNanoindentationThesisProcedure},
+      {"thesis_full_procedure", std::string(kNanoindentationThesis) +
+                                    kNanoindentationThesisProcedure +
+                                    "[run]\noutput = out/nanoindentation_thesis_full_procedure\n"},
+      {"smoke", kNanoindentationSmoke}};
   auto cl = parseCommandLine(argc, argv, kUsage, kNanoindentationBase, presets);
   if (cl.stop) return 0;
   Config& cfg = cl.config;
   // Analysis keys are read before the runner checks that every key was used.
   op::OliverPharrOptions opts = readAnalysisOptions(cfg);
   if (!cfg.has("run.duration") && !cfg.has("run.steps"))
-    if (const auto end = scheduleEnd(cfg))
-      cfg.setValue("run.duration", json::number(*end), "end of the indentation schedule");
+    if (const auto length = scheduleLength(cfg))
+      cfg.setValue(length->first, length->second, "end of the indentation schedule");
 
   Runner runner(cfg, cl.options);
   Scene& scene = runner.scene();

@@ -10,8 +10,10 @@
 #include "engines/IndenterLoad.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <unistd.h>
 
 using namespace spall;
@@ -239,4 +241,56 @@ TEST_CASE("depth control follows the prescribed h(t) and measures the reaction",
   CHECK(depthAt(rows, 2.5e-9) == Approx(4e-9).margin(1e-15));
   for (const auto& r : rows)
     if (r.t > 2.2e-9 && r.t < 2.8e-9) CHECK(r.reaction > 0);
+}
+
+TEST_CASE("thesis-procedure preset: the requested number of steps, load rate in proportion to "
+          "P_max",
+          "[indent]") {
+  // Small step counts on the preset's block and dt; every count is given here, so the expected
+  // length is independent of the preset's own numbers.
+  const int inc = 2, unload = 3, ramp = 40, hold = 10, maxHold = 30;
+  const long expectedSteps = inc * ramp + (inc - 1) * hold + maxHold + unload * (ramp + hold);
+  double rate[2] = {0, 0};
+  const double pMax[2] = {1e-3, 3e-3};
+  for (int run = 0; run < 2; ++run) {
+    INFO("P_max " << pMax[run]);
+    const auto out = freshDir("procedure" + std::to_string(run));
+    char cmd[2048];
+    std::snprintf(cmd, sizeof cmd,
+                  "'%s' --preset thesis_procedure --no-progress --set run.output='%s' "
+                  "--set indenter_load.p_max=%g --set indenter_load.increments=%d "
+                  "--set indenter_load.unload_increments=%d --set indenter_load.ramp_steps=%d "
+                  "--set indenter_load.hold_steps=%d --set indenter_load.max_hold_steps=%d "
+                  "--set indenter_controller.interval=1 --set vtk_recorder.interval=100000 "
+                  "> '%s/log.txt' 2>&1",
+                  SPALL_NANOINDENT, out.c_str(), pMax[run], inc, unload, ramp, hold, maxHold,
+                  out.c_str());
+    REQUIRE(std::system(cmd) == 0);
+    std::ifstream in(out / "summary.json");
+    const std::string summary((std::istreambuf_iterator<char>(in)), {});
+    auto number = [&](const std::string& key) {
+      std::smatch m;
+      REQUIRE(std::regex_search(summary, m, std::regex("\"" + key + "\": ([-+0-9.eE]+)")));
+      return std::stod(m[1]);
+    };
+    CHECK(number("steps") == expectedSteps);
+    CHECK(number("load_schedule_steps") == expectedSteps);
+    const double dt = number("dt_s");
+    CHECK(dt < 1e-12);                   // thesis 4.3
+    CHECK(dt < number("dt_critical_s")); // and below the stable limit
+    CHECK(summary.find("\"load_schedule\": \"steps\"") != std::string::npos);
+    // The first ramp, step by step: P(n dt) = (P_max / increments) n / ramp_steps.
+    const auto rows = readPh(out / "ph.csv");
+    int seen = 0;
+    for (const auto& r : rows) {
+      const long n = std::lround(r.t / dt);
+      if (n > ramp) break;
+      CHECK(r.P == Approx(pMax[run] / inc * n / ramp).margin(1e-12 * pMax[run]));
+      ++seen;
+    }
+    CHECK(seen == ramp + 1);
+    rate[run] = number("load_ramp_rate_N_per_s");
+    CHECK(rate[run] == Approx(pMax[run] / inc / (ramp * dt)).epsilon(1e-12));
+  }
+  CHECK(rate[1] / rate[0] == Approx(3).epsilon(1e-12)); // same steps, three times the load
 }
