@@ -9,6 +9,8 @@ spall_embed_text(${_emb}/NanoindentationThesis.hpp kNanoindentationThesis
                  ${_ni}/presets/nanoindentation_thesis.ini)
 spall_embed_text(${_emb}/NanoindentationThesisProcedure.hpp kNanoindentationThesisProcedure
                  ${_ni}/presets/nanoindentation_thesis_procedure.ini)
+spall_embed_text(${_emb}/NanoindentationThesisFullProcedure.hpp kNanoindentationThesisFullProcedure
+                 ${_ni}/presets/nanoindentation_thesis_full_procedure.ini)
 spall_embed_text(${_emb}/NanoindentationSmoke.hpp kNanoindentationSmoke
                  ${_ni}/presets/nanoindentation_smoke.ini)
 add_executable(spall-nanoindent ${_ni}/nanoindentation.cpp)

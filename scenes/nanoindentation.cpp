@@ -5,6 +5,7 @@
 #include "NanoindentationDefault.hpp"
 #include "NanoindentationSmoke.hpp"
 #include "NanoindentationThesis.hpp"
+#include "NanoindentationThesisFullProcedure.hpp"
 #include "NanoindentationThesisProcedure.hpp"
 #include "OliverPharr.hpp"
 #include "core/Json.hpp"
@@ -84,14 +85,11 @@ void takeMaterials(const Scene& s, Index ind, op::OliverPharrOptions& o) {
 }
 
 int run(int argc, char** argv) {
-  // thesis_full_procedure: the thesis's domain under the thesis's procedure, in its own directory.
   const std::map<std::string, std::string> presets{
       {"default", kNanoindentationDefault},
       {"thesis", kNanoindentationThesis},
       {"thesis_procedure", kNanoindentationThesisProcedure},
-      {"thesis_full_procedure", std::string(kNanoindentationThesis) +
-                                    kNanoindentationThesisProcedure +
-                                    "[run]\noutput = out/nanoindentation_thesis_full_procedure\n"},
+      {"thesis_full_procedure", kNanoindentationThesisFullProcedure},
       {"smoke", kNanoindentationSmoke}};
   auto cl = parseCommandLine(argc, argv, kUsage, kNanoindentationBase, presets);
   if (cl.stop) return 0;

@@ -10,7 +10,9 @@ add_test(NAME nanoindent_smoke
                  --set run.output=${CMAKE_CURRENT_BINARY_DIR}/nanoindent_smoke)
 set_tests_properties(nanoindent_smoke PROPERTIES
                      PASS_REGULAR_EXPRESSION "E_s = [0-9.e+]+ GPa +H = [0-9.e+]+ GPa" TIMEOUT 120)
-# The thesis-procedure preset is checked through the executable (its step count is set there).
+# The thesis-procedure presets are checked through the executable (its step count is set there)
+# and as texts (spall_cli carries the embedded presets' include directory).
+target_link_libraries(test_indentation PRIVATE spall_cli)
 target_compile_definitions(test_indentation PRIVATE
                            SPALL_NANOINDENT="$<TARGET_FILE:spall-nanoindent>")
 add_dependencies(test_indentation spall-nanoindent)

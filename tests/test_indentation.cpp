@@ -1,5 +1,8 @@
 // Nanoindentation (MODEL.md §9-10): the load schedule, the indenter placement, an end-to-end
 // force-controlled indentation analysed with Oliver-Pharr, contact loss and depth control.
+#include "NanoindentationThesis.hpp"
+#include "NanoindentationThesisFullProcedure.hpp"
+#include "NanoindentationThesisProcedure.hpp"
 #include "OliverPharr.hpp"
 #include "TestScene.hpp"
 #include "core/Config.hpp"
@@ -13,7 +16,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
+#include <sstream>
 #include <unistd.h>
 
 using namespace spall;
@@ -293,4 +298,38 @@ TEST_CASE("thesis-procedure preset: the requested number of steps, load rate in 
     CHECK(rate[run] == Approx(pMax[run] / inc / (ramp * dt)).epsilon(1e-12));
   }
   CHECK(rate[1] / rate[0] == Approx(3).epsilon(1e-12)); // same steps, three times the load
+}
+
+namespace {
+// section.key -> value of an INI text (comments and blank lines dropped).
+std::map<std::string, std::string> iniKeys(const std::string& text) {
+  std::map<std::string, std::string> out;
+  std::istringstream in(text);
+  std::string line, section;
+  auto trim = [](std::string s) {
+    s.erase(0, s.find_first_not_of(" \t"));
+    s.erase(s.find_last_not_of(" \t") + 1);
+    return s;
+  };
+  while (std::getline(in, line)) {
+    line = trim(line.substr(0, line.find_first_of(";#")));
+    if (line.empty()) continue;
+    if (line.front() == '[')
+      section = line.substr(1, line.size() - 2);
+    else
+      out[section + "." + trim(line.substr(0, line.find('=')))] =
+          trim(line.substr(line.find('=') + 1));
+  }
+  return out;
+}
+} // namespace
+
+TEST_CASE("thesis_full_procedure is preset thesis under preset thesis_procedure's schedule",
+          "[indent]") {
+  auto expected = iniKeys(kNanoindentationThesis);
+  for (const auto& [k, v] : iniKeys(kNanoindentationThesisProcedure)) expected[k] = v;
+  auto full = iniKeys(kNanoindentationThesisFullProcedure);
+  CHECK(full.at("run.output") == "out/nanoindentation_thesis_full_procedure"); // its own
+  expected.erase("run.output"), full.erase("run.output");
+  CHECK(full == expected);
 }
