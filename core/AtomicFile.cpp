@@ -1,14 +1,51 @@
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
 #include <cstdio>
+#include <mutex>
+#include <set>
 #include <unistd.h>
 
 namespace spall {
 
-AtomicFile::AtomicFile(std::string path)
-    : path_(std::move(path)), tmp_(path_ + ".tmp" + std::to_string(::getpid())) {
+namespace {
+// Writers run on the simulation thread and on the VTK writer task.
+struct Registry {
+  std::mutex mutex;
+  std::set<std::string> open, committed;
+};
+Registry& registry() {
+  static Registry r;
+  return r;
+}
+} // namespace
+
+std::string temporaryPath(const std::string& path) {
+  return path + ".tmp" + std::to_string(::getpid());
+}
+
+long temporaryOwner(const std::string& name) {
+  const auto at = name.rfind(".tmp");
+  if (at == std::string::npos || at + 4 == name.size() || name.size() - at > 14) return 0;
+  const std::string digits = name.substr(at + 4);
+  if (digits.find_first_not_of("0123456789") != std::string::npos) return 0;
+  return std::stol(digits);
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(temporaryPath(path_)) {
+  {
+    auto& r = registry();
+    std::lock_guard lock(r.mutex);
+    if (!r.open.insert(path_).second)
+      throw ConfigError("two writers of '" + path_ +
+                        "' at once (an engine listed twice under different labels?)");
+  }
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw ConfigError("cannot write '" + tmp_ + "' (check the output directory)");
+  if (!out_) {
+    auto& r = registry();
+    std::lock_guard lock(r.mutex);
+    r.open.erase(path_);
+    throw ConfigError("cannot write '" + tmp_ + "' (check the output directory)");
+  }
 }
 
 AtomicFile::~AtomicFile() {
@@ -16,6 +53,9 @@ AtomicFile::~AtomicFile() {
     out_.close();
     std::remove(tmp_.c_str());
   }
+  auto& r = registry();
+  std::lock_guard lock(r.mutex);
+  r.open.erase(path_);
 }
 
 void AtomicFile::commit() {
@@ -23,12 +63,31 @@ void AtomicFile::commit() {
   if (!out_ || std::rename(tmp_.c_str(), path_.c_str()) != 0)
     throw ConfigError("failed to write '" + path_ + "' (disk full or not writable?)");
   done_ = true;
+  noteCommitted(path_);
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content) {
   AtomicFile f(path);
   f.stream() << content;
   f.commit();
+}
+
+void noteCommitted(const std::string& path) {
+  auto& r = registry();
+  std::lock_guard lock(r.mutex);
+  r.committed.insert(path);
+}
+
+std::vector<std::string> committedFiles() {
+  auto& r = registry();
+  std::lock_guard lock(r.mutex);
+  return {r.committed.begin(), r.committed.end()};
+}
+
+void forgetCommittedFiles() {
+  auto& r = registry();
+  std::lock_guard lock(r.mutex);
+  r.committed.clear();
 }
 
 } // namespace spall

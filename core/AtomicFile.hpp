@@ -1,13 +1,17 @@
 #pragma once
 // Writes a file under a temporary name and renames it into place on commit(), so a crash or an
-// error never leaves a half-written file that looks complete.
+// error never leaves a half-written file that looks complete. Every committed name is noted, so
+// the run's summary can name each file of the run (core/RunDirectory).
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace spall {
 
 class AtomicFile {
 public:
+  // Throws ConfigError if another AtomicFile of this process is writing the same path (two
+  // engines writing one file, e.g. an engine listed twice under different labels).
   explicit AtomicFile(std::string path);
   ~AtomicFile(); // removes the temporary file if not committed
   std::ofstream& stream() { return out_; }
@@ -22,5 +26,14 @@ private:
 };
 
 void writeFileAtomically(const std::string& path, const std::string& content);
+
+// "<path>.tmp<pid>": temporaries name their process, so a later run can tell stale ones.
+std::string temporaryPath(const std::string& path);
+// The pid in a temporary file name, or 0 if `name` is not one.
+long temporaryOwner(const std::string& name);
+// Final names committed by this process since the last forgetCommittedFiles() (sorted, unique).
+void noteCommitted(const std::string& path);
+std::vector<std::string> committedFiles();
+void forgetCommittedFiles();
 
 } // namespace spall

@@ -1,7 +1,7 @@
 # libspall: the core and the built-in engines (engines/ adds its sources to this target). Shared,
 # so plugins loaded at run time link against the same registry and types as the host.
 add_library(spall SHARED
-  AtomicFile.cpp Bodies.cpp Bonds.cpp Config.cpp Csr.cpp CsvSeries.cpp Json.cpp MemoryBudget.cpp Microstructure.cpp Placement.cpp SceneFile.cpp Runner.cpp
+  AtomicFile.cpp Bodies.cpp Bonds.cpp Config.cpp Csr.cpp CsvSeries.cpp Json.cpp MemoryBudget.cpp RunDirectory.cpp Microstructure.cpp Placement.cpp SceneFile.cpp Runner.cpp
   Parallel.cpp ParticleCsv.cpp Registry.cpp Rng.cpp Scene.cpp Types.cpp)
 add_library(spall::spall ALIAS spall)
 target_include_directories(spall PUBLIC

@@ -28,7 +28,7 @@ std::int64_t stepsFor(double duration, double dt) {
 } // namespace
 
 Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg)
-    : cfg_(cfg), progress_(opt.progress) {
+    : cfg_(cfg), progress_(opt.progress), overwrite_(opt.overwrite) {
   Params run(cfg, "run");
   const int threads =
       static_cast<int>(run.integer("threads", opt.threads, Range::closed(0, kMaxThreads),
@@ -49,16 +49,21 @@ Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg)
   plugins.insert(plugins.end(), opt.plugins.begin(), opt.plugins.end());
   for (const auto& p : plugins) reg.loadPlugin(p);
   build_ = buildScene(cfg, scene_, seed_, reg);
+  refuseFinishedRun(scene_.outputDir, overwrite_);
 }
 
 void Runner::execute() {
-  std::error_code ec;
-  std::filesystem::create_directories(scene_.outputDir, ec);
-  if (ec)
-    throw ConfigError("cannot create output directory '" + scene_.outputDir + "': " + ec.message());
+  dir_.emplace(scene_.outputDir, overwrite_);
   const auto t0 = std::chrono::steady_clock::now();
-  scene_.setup();
-  const std::int64_t total = duration_ ? stepsFor(*duration_, scene_.dt) : steps_;
+  std::int64_t total = 0;
+  try {
+    scene_.setup();
+    total = duration_ ? stepsFor(*duration_, scene_.dt) : steps_;
+  } catch (...) { // a setup error leaves no run directory behind
+    scene_ = Scene();
+    dir_->discardIfNew();
+    throw;
+  }
   const bool tty = progress_ && ::isatty(2);
   auto lastPrint = t0;
   while (scene_.stepIndex < total && !scene_.stopRequested()) {
@@ -112,10 +117,15 @@ void Runner::writeSummary(const std::map<std::string, std::string>& extra) const
   out["wall_time_s"] = json::number(wall_);
   out["bodies"] = std::to_string(scene_.bodies.size());
   out["ruptures"] = std::to_string(scene_.ruptures.size());
+  std::vector<std::string> files;
+  if (dir_)
+    for (const auto& f : dir_->files()) files.push_back(json::quote(f));
+  out["files"] = json::array(files);
   out["stop_reason"] = json::quote(scene_.stopRequested() ? scene_.stopReason() : "completed");
   for (const auto& e : scene_.engines()) e->reportSummary(scene_, out);
   for (const auto& [k, v] : extra) out[k] = v;
-  writeFileAtomically(scene_.outputDir + "/summary.json", json::object(out) + "\n");
+  // Written last: its presence marks the run as finished.
+  writeFileAtomically(scene_.outputDir + "/" + kCompletionMarker, json::object(out) + "\n");
 }
 
 } // namespace spall

@@ -5,6 +5,7 @@
 // output directory is touched.
 #include "core/Config.hpp"
 #include "core/Parallel.hpp"
+#include "core/RunDirectory.hpp"
 #include "core/SceneFile.hpp"
 #include <functional>
 #include <map>
@@ -20,6 +21,7 @@ struct RunOptions {
   int threads = 0;                  // 0: all cores
   std::vector<std::string> plugins; // extra plugin libraries (--plugin)
   bool progress = true;             // progress line on a terminal
+  bool overwrite = false;           // replace a finished run in run.output (--overwrite)
 };
 
 class Runner {
@@ -45,6 +47,8 @@ private:
   std::optional<double> duration_;
   std::uint64_t seed_ = 0;
   bool progress_;
+  bool overwrite_;
+  std::optional<RunDirectory> dir_;
   double wall_ = 0;
 };
 

@@ -65,7 +65,7 @@ template <class A> vtkSmartPointer<A> newArray(const char* name, int comps, std:
 // Appended raw binary with the chosen compressor; written under a temporary name and renamed,
 // so a frame that exists is complete.
 void writeVtp(vtkPolyData* pd, const std::string& path, const std::string& compression) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = temporaryPath(path);
   vtkNew<vtkXMLPolyDataWriter> w;
   w->SetFileName(tmp.c_str());
   w->SetInputData(pd);
@@ -85,6 +85,7 @@ void writeVtp(vtkPolyData* pd, const std::string& path, const std::string& compr
   }
   fs::rename(tmp, path, ec);
   if (ec) throw ConfigError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  noteCommitted(path);
 }
 
 void addFieldData(vtkPolyData* pd, const Snapshot& s) {

@@ -38,7 +38,8 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
                                                  "worker threads (0: all cores)")(
       "plugin,p", po::value<std::vector<std::string>>()->composing(),
       "load an engine plugin library")("list-engines", "list engines and their parameters")(
-      "no-progress", "no progress line");
+      "no-progress", "no progress line")(
+      "overwrite", "replace a finished run in run.output (its files are removed first)");
   if (presets)
     desc.add_options()("preset", po::value<std::string>()->default_value("default"),
                        "named preset");
@@ -59,6 +60,7 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
   cl.options.threads = vm["threads"].as<int>();
   if (cl.options.threads < 0) throw ConfigError("--threads must be >= 0");
   cl.options.progress = !vm.count("no-progress");
+  cl.options.overwrite = vm.count("overwrite") != 0;
   if (vm.count("plugin")) cl.options.plugins = vm["plugin"].as<std::vector<std::string>>();
   if (vm.count("help")) {
     std::cout << usage << "\n" << desc << "\n";

@@ -14,6 +14,9 @@ add_executable(test_core
 target_link_libraries(test_core PRIVATE spall Catch2::Catch2WithMain)
 catch_discover_tests(test_core)
 
-# The command line: bad input gives one error line, exit 1, and leaves earlier results alone.
-add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_LIST_DIR}/cli_errors.sh $<TARGET_FILE:spall-run>
-                                 ${CMAKE_CURRENT_BINARY_DIR}/cli_errors)
+# Hostile input to every executable: one error line, exit 1, no new files, earlier results kept.
+add_test(NAME cli_errors
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/cli_errors.sh $<TARGET_FILE:spall-run>
+                 $<TARGET_FILE:spall-impact> $<TARGET_FILE:spall-nanoindent>
+                 $<TARGET_FILE:spall-analyze> ${CMAKE_CURRENT_BINARY_DIR}/cli_errors)
+set_tests_properties(cli_errors PROPERTIES TIMEOUT 600)

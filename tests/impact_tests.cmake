@@ -6,7 +6,7 @@ catch_discover_tests(test_impact)
 
 # End to end: the smoke preset runs to completion and prints the impact summary.
 add_test(NAME impact_smoke
-         COMMAND spall-impact --preset smoke --no-progress
+         COMMAND spall-impact --preset smoke --no-progress --overwrite
                  --set run.output=${CMAKE_CURRENT_BINARY_DIR}/impact_smoke)
 set_tests_properties(impact_smoke PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION

@@ -6,7 +6,7 @@ target_link_libraries(test_indentation PRIVATE spall spall_analysis Catch2::Catc
 catch_discover_tests(test_indentation)
 # The scene executable end to end: its smoke preset must print the Oliver-Pharr E and H.
 add_test(NAME nanoindent_smoke
-         COMMAND spall-nanoindent --preset smoke --no-progress
+         COMMAND spall-nanoindent --preset smoke --no-progress --overwrite
                  --set run.output=${CMAKE_CURRENT_BINARY_DIR}/nanoindent_smoke)
 set_tests_properties(nanoindent_smoke PROPERTIES
                      PASS_REGULAR_EXPRESSION "E_s = [0-9.e+]+ GPa +H = [0-9.e+]+ GPa" TIMEOUT 120)

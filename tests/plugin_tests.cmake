@@ -10,7 +10,7 @@ catch_discover_tests(test_plugin)
 # spall-run with the plugin on a tiny scene: must succeed.
 set(_gravity_scene ${CMAKE_CURRENT_LIST_DIR}/data/gravity_scene.ini)
 add_test(NAME plugin.spall_run_gravity
-         COMMAND spall-run ${_gravity_scene} --plugin $<TARGET_FILE:spall_gravity> --no-progress
+         COMMAND spall-run ${_gravity_scene} --plugin $<TARGET_FILE:spall_gravity> --no-progress --overwrite
                  --set run.output=${CMAKE_CURRENT_BINARY_DIR}/gravity_run)
 # The same scene without the plugin: the engine name is unknown.
 add_test(NAME plugin.spall_run_without_plugin

@@ -945,7 +945,7 @@ def report(cfg, cases, res, walls, total_wall, args):
     out8 = []
     for pth, lab in ((pa, "no unloading (ph.csv truncated at the end of the hold at P_max)"),
                      (pb, "negative unloading slope (unloading depths mirrored about h_max)")):
-        pr = subprocess.run([ANALYZE, pth], capture_output=True, text=True)
+        pr = subprocess.run([ANALYZE, pth, "--any-file"], capture_output=True, text=True)
         msg = (pr.stderr.strip() or pr.stdout.strip()).splitlines()
         out8.append((lab, os.path.relpath(pth, docdir), pr.returncode,
                      msg[-1] if msg else "(no output)"))

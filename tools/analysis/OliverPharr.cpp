@@ -212,7 +212,8 @@ PhCurve readPhCsv(const std::string& path) {
       const auto cell = cells[column[k]];
       double x = 0;
       const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
-      if (cell.empty() || ec != std::errc{} || end != cell.data() + cell.size())
+      if (cell.empty() || ec != std::errc{} || end != cell.data() + cell.size() ||
+          !std::isfinite(x)) // from_chars reads nan and inf
         fail(where + "column '" + names[k] + "': '" + std::string(cell) +
              "' is not a valid number");
       out[k]->push_back(x);

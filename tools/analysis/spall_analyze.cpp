@@ -4,7 +4,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iterator>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -17,20 +20,23 @@ using spall::analysis::OliverPharrResult;
 constexpr const char* usage =
     "usage: spall-analyze ph.csv [--indenter-radius R_m] [--fit-fraction f] [--theta t]\n"
     "                     [--area exact|printed] [--indenter-E Pa] [--indenter-nu x]\n"
-    "                     [--sample-nu x] [--json]\n"
+    "                     [--sample-nu x] [--json] [--any-file]\n"
     "\n"
     "Oliver-Pharr analysis of a load-depth curve (thesis 5.2). ph.csv needs the columns time (s),\n"
     "load (applied load, N) and depth (m). Defaults: --indenter-radius 500e-9, --fit-fraction 0.7\n"
     "(unloading points with P >= f P_max are fitted), --theta 0.75, --area exact (eq. 5.7;\n"
     "'printed' is eq. 5.11), --indenter-E 345e9 (inf: rigid), --indenter-nu 0.29, --sample-nu "
     "0.25.\n"
-    "--json prints a JSON object in SI units instead of the table.\n";
+    "--json prints a JSON object in SI units instead of the table.\n"
+    "ph.csv must belong to a finished run: its directory's summary.json (written last by the\n"
+    "run) must name it; --any-file analyses a P-h file from anywhere else.\n";
 
 struct Cli {
   std::string path;
   OliverPharrOptions options;
   bool json = false;
   bool help = false;
+  bool anyFile = false;
 };
 
 double parseNumber(const std::string& flag, const std::string& text) {
@@ -55,6 +61,8 @@ Cli parseArgs(int argc, char** argv) {
       cli.help = true;
     } else if (arg == "--json") {
       cli.json = true;
+    } else if (arg == "--any-file") {
+      cli.anyFile = true;
     } else if (arg == "--indenter-radius") {
       o.indenterRadius = parseNumber(arg, value());
     } else if (arg == "--fit-fraction") {
@@ -166,6 +174,26 @@ void printTable(const Cli& cli, const OliverPharrResult& r) {
   row("H", r.H / 1e9, "GPa", "P_max / A (eq. 5.6)");
 }
 
+// A ph.csv next to no summary.json (or one that does not name it) is from an interrupted or
+// running run, or left over from an earlier one: never analysed as a result.
+void requireFinishedRun(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path csv(path), marker = csv.parent_path() / "summary.json";
+  std::ifstream in(marker);
+  if (!in)
+    throw std::runtime_error("'" + path + "' is not part of a finished run: no " + marker.string() +
+                             " (the run is incomplete: interrupted or still running; "
+                             "--any-file analyses it anyway)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string summary = ss.str();
+  const auto files = summary.find("\"files\":");
+  if (files != std::string::npos &&
+      summary.find(jsonString(csv.filename().string()), files) > summary.find(']', files))
+    throw std::runtime_error("'" + path + "' is not a file of the finished run in " +
+                             marker.string() + " (left over from another run?)");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -175,6 +203,7 @@ int main(int argc, char** argv) {
       std::fputs(usage, stdout);
       return 0;
     }
+    if (!cli.anyFile) requireFinishedRun(cli.path);
     const auto result = spall::analysis::analyze(spall::analysis::readPhCsv(cli.path), cli.options);
     if (cli.json)
       printJson(cli, result);

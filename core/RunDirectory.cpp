@@ -1,0 +1,106 @@
+#include "core/RunDirectory.hpp"
+#include "core/AtomicFile.hpp"
+#include "core/Error.hpp"
+#include <cerrno>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace spall {
+namespace fs = std::filesystem;
+
+namespace {
+// The "files" array of a summary.json written by writeSummary (JSON strings with escapes).
+std::vector<std::string> listedFiles(const fs::path& marker) {
+  std::ifstream in(marker);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string t = ss.str();
+  std::vector<std::string> out;
+  auto at = t.find("\"files\":");
+  if (at == std::string::npos) return out;
+  at = t.find('[', at);
+  const auto end = at == std::string::npos ? at : t.find(']', at);
+  for (std::size_t k = at + 1; at != std::string::npos && k < end; ++k) {
+    if (t[k] != '"') continue;
+    std::string name;
+    for (++k; k < end && t[k] != '"'; ++k) name += t[k] == '\\' && k + 1 < end ? t[++k] : t[k];
+    out.push_back(name);
+  }
+  return out;
+}
+
+bool processAlive(long pid) {
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
+// A name from a marker that stays inside the run directory (a marker is input, too).
+bool insideRun(const fs::path& rel) {
+  const fs::path n = rel.lexically_normal();
+  return !n.empty() && !n.is_absolute() && *n.begin() != ".." && n != ".";
+}
+
+void removeEmptyParents(const fs::path& root, fs::path p) {
+  std::error_code ec;
+  for (p = p.parent_path(); p != root && p.string().size() > root.string().size();
+       p = p.parent_path())
+    if (!fs::is_empty(p, ec) || ec || !fs::remove(p, ec)) break;
+}
+} // namespace
+
+bool isFinishedRun(const std::string& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(fs::path(dir) / kCompletionMarker, ec);
+}
+
+void refuseFinishedRun(const std::string& dir, bool overwrite) {
+  if (!overwrite && isFinishedRun(dir))
+    throw ConfigError("run.output: '" + dir + "' holds a finished run (" + kCompletionMarker +
+                      "); pass --overwrite to replace it, or choose another run.output");
+}
+
+RunDirectory::RunDirectory(std::string dir, bool overwrite) : dir_(std::move(dir)) {
+  refuseFinishedRun(dir_, overwrite);
+  const fs::path root(dir_);
+  std::error_code ec;
+  created_ = !fs::exists(root, ec);
+  fs::create_directories(root, ec);
+  if (ec || !fs::is_directory(root))
+    throw ConfigError("cannot create output directory '" + dir_ +
+                      "': " + (ec ? ec.message() : "not a directory"));
+  if (isFinishedRun(dir_)) {
+    const auto old = listedFiles(root / kCompletionMarker);
+    if (!fs::remove(root / kCompletionMarker, ec) || ec)
+      throw ConfigError("cannot remove '" + (root / kCompletionMarker).string() +
+                        "' to overwrite the run: " + ec.message());
+    for (const auto& name : old) {
+      if (!insideRun(name)) continue;
+      fs::remove(root / name, ec);
+      removeEmptyParents(root, root / name);
+    }
+  }
+  for (auto it = fs::recursive_directory_iterator(root, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const long owner = temporaryOwner(it->path().filename().string());
+    if (owner > 0 && it->is_regular_file(ec) && !processAlive(owner)) fs::remove(it->path(), ec);
+  }
+  forgetCommittedFiles();
+}
+
+void RunDirectory::discardIfNew() {
+  std::error_code ec;
+  if (created_) fs::remove_all(dir_, ec);
+}
+
+std::vector<std::string> RunDirectory::files() const {
+  std::vector<std::string> out;
+  const fs::path root = fs::path(dir_).lexically_normal();
+  for (const auto& f : committedFiles()) {
+    const fs::path rel = fs::path(f).lexically_normal().lexically_relative(root);
+    if (insideRun(rel) && rel != kCompletionMarker) out.push_back(rel.generic_string());
+  }
+  return out;
+}
+
+} // namespace spall

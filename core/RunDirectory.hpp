@@ -1,0 +1,34 @@
+#pragma once
+// A run directory and its completion marker. summary.json is written last and names every file
+// of the run ("files"); a directory without it holds an interrupted (or still running) run and
+// every tool that reads results reports it as incomplete. A finished run is never replaced
+// silently: a rerun into it is refused unless overwrite is asked for, which removes the marker
+// first (so an interrupted overwrite is incomplete too) and then the old run's files.
+#include <string>
+#include <vector>
+
+namespace spall {
+
+inline constexpr const char* kCompletionMarker = "summary.json";
+
+bool isFinishedRun(const std::string& dir);
+// Throws ConfigError if dir holds a finished run and overwrite is false (nothing is touched).
+void refuseFinishedRun(const std::string& dir, bool overwrite);
+
+class RunDirectory {
+public:
+  // Creates dir (remembering whether it existed), clears a finished run if overwrite, and
+  // removes temporary files left by processes that no longer exist.
+  RunDirectory(std::string dir, bool overwrite);
+  // After a failure before the first step: removes the directory if this run created it.
+  void discardIfNew();
+  // The files this process committed under the directory, relative to it (sorted).
+  std::vector<std::string> files() const;
+  const std::string& path() const { return dir_; }
+
+private:
+  std::string dir_;
+  bool created_ = false;
+};
+
+} // namespace spall
