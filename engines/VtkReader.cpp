@@ -1,5 +1,6 @@
 #include "engines/VtkReader.hpp"
 #include "core/Error.hpp"
+#include "engines/VtkErrors.hpp"
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -45,11 +46,15 @@ std::string attribute(const std::string& tag, const std::string& name) {
 VtkFrame readVtpFrame(const std::string& path) {
   // vtkXMLPolyDataReader only prints errors, so check what it can tell us explicitly.
   if (!std::filesystem::is_regular_file(path)) throw ConfigError("no VTK file '" + path + "'");
+  captureVtkErrors();
+  takeVtkError();
   vtkNew<vtkXMLPolyDataReader> r;
   if (!r->CanReadFile(path.c_str())) throw ConfigError("'" + path + "' is not a .vtp file");
   r->SetFileName(path.c_str());
   r->Update();
-  if (r->GetErrorCode() != 0) throw ConfigError("cannot read '" + path + "'");
+  const std::string why = takeVtkError();
+  if (r->GetErrorCode() != 0 || !why.empty())
+    throw ConfigError("cannot read '" + path + "'" + (why.empty() ? "" : ": " + why));
   vtkPolyData* pd = r->GetOutput();
   VtkFrame f;
   f.points = static_cast<std::size_t>(pd->GetNumberOfPoints());

@@ -4,6 +4,7 @@
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include "engines/HertzLaw.hpp"
+#include "engines/VtkErrors.hpp"
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -79,9 +81,16 @@ void writeVtp(vtkPolyData* pd, const std::string& path, const std::string& compr
     w->SetCompressorTypeToNone();
   w->SetHeaderTypeToUInt64(); // UInt32 headers fail on blocks > 4 GiB
   std::error_code ec;
+  takeVtkError();
   if (w->Write() != 1 || w->GetErrorCode() != 0) {
     fs::remove(tmp, ec);
-    throw ConfigError("cannot write '" + path + "' (disk full or directory not writable?)");
+    // The writer's error code says more than the pipeline's generic failure message.
+    const unsigned long code = w->GetErrorCode();
+    const std::string why = code == vtkErrorCode::OutOfDiskSpaceError ? "disk full"
+                            : code != 0 ? vtkErrorCode::GetStringFromErrorCode(code)
+                                        : takeVtkError();
+    throw ConfigError("cannot write '" + path +
+                      "': " + (why.empty() ? "disk full or directory not writable?" : why));
   }
   fs::rename(tmp, path, ec);
   if (ec) throw ConfigError("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
@@ -238,6 +247,7 @@ void VtkRecorder::Impl::write(BondMode mode, const std::string& dir,
 }
 
 VtkRecorder::VtkRecorder(Params& p) : impl_(std::make_unique<Impl>()) {
+  captureVtkErrors();
   interval_ = p.integer("interval", 1000, Range::closed(1, std::numeric_limits<double>::infinity()),
                         "steps between VTK frames (frames are also written at setup and at the "
                         "end of the run)");

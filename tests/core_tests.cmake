@@ -20,3 +20,9 @@ add_test(NAME cli_errors
                  $<TARGET_FILE:spall-impact> $<TARGET_FILE:spall-nanoindent>
                  $<TARGET_FILE:spall-analyze> ${CMAKE_CURRENT_BINARY_DIR}/cli_errors)
 set_tests_properties(cli_errors PROPERTIES TIMEOUT 600)
+# Interrupted, repeated and disk-full runs: never a directory that looks complete.
+add_test(NAME run_directory
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/run_directory.sh $<TARGET_FILE:spall-run>
+                 $<TARGET_FILE:spall-nanoindent> $<TARGET_FILE:spall-analyze>
+                 ${CMAKE_CURRENT_BINARY_DIR}/run_directory)
+set_tests_properties(run_directory PROPERTIES TIMEOUT 600)
