@@ -64,7 +64,7 @@ fi
 
 # 2. kill -9 during a rerun over a finished run.
 smoke=(--preset smoke --no-progress --threads 1 --set run.output="$work/nano" --set indenter_load.p_max=2e-4)
-"$nano" "${smoke[@]}" >/dev/null || bad "the nanoindentation run failed"
+"$nano" "${smoke[@]}" >/dev/null 2>&1 || bad "the nanoindentation run failed"
 "$analyze" nano/ph.csv >/dev/null || bad "spall-analyze refuses a finished run"
 if kill_midway "$work/nano/ph.csv.tmp*" "$nano" "${smoke[@]}" --overwrite; then
   [ -f nano/summary.json ] && bad "a killed rerun left summary.json: it looks finished"
