@@ -26,6 +26,7 @@ endif()
 configure_file(core/Version.hpp.in ${CMAKE_BINARY_DIR}/generated/spall/Version.hpp @ONLY)
 
 add_subdirectory(core)
+add_subdirectory(analysis)
 add_subdirectory(engines)
 add_subdirectory(tools/analysis)
 add_subdirectory(scenes)

@@ -5,6 +5,7 @@
 #   lib/libspall.so*                       the library
 #   include/spall/core/*.hpp               core headers
 #   include/spall/engines/*.hpp            built-in engine headers
+#   include/spall/analysis/*.hpp           analysis library (Oliver-Pharr)
 #   include/spall/spall/Version.hpp        generated version header
 #   lib/cmake/spall/spall*.cmake           package config, version and exported targets
 #   bin/spall-run, ...                     the scene executables (scenes/CMakeLists.txt)
@@ -19,9 +20,10 @@ install(TARGETS spall EXPORT spallTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# No trailing slash: installs include/spall/core/ and include/spall/engines/. Directory installs
+# No trailing slash: installs include/spall/core/, engines/ and analysis/. Directory installs
 # glob at install time, so headers added after configuring are picked up.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}/engines
+                  ${PROJECT_SOURCE_DIR}/analysis
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spall
         FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${PROJECT_BINARY_DIR}/generated/spall/Version.hpp

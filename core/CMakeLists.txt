@@ -1,8 +1,16 @@
-# libspall: the core and the built-in engines (engines/ adds its sources to this target). Shared,
-# so plugins loaded at run time link against the same registry and types as the host.
-add_library(spall SHARED
-  AtomicFile.cpp Bodies.cpp Bonds.cpp Config.cpp Csr.cpp CsvSeries.cpp Json.cpp MemoryBudget.cpp RunDirectory.cpp Microstructure.cpp Placement.cpp SceneFile.cpp Runner.cpp
-  Parallel.cpp ParticleCsv.cpp Registry.cpp Rng.cpp Scene.cpp Types.cpp)
+# The core: scene, bodies, interactions, engine interfaces, registry and plugin loader,
+# configuration. It knows no engine by name and links on its own (tests/test_registration.cpp).
+add_library(spall_core OBJECT
+  AtomicFile.cpp Bodies.cpp Bonds.cpp Config.cpp Csr.cpp CsvSeries.cpp Json.cpp MemoryBudget.cpp
+  Microstructure.cpp Parallel.cpp ParticleCsv.cpp Placement.cpp Projectile.cpp Registry.cpp Rng.cpp
+  RunDirectory.cpp Runner.cpp Scene.cpp SceneFile.cpp Types.cpp)
+target_include_directories(spall_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(spall_core PUBLIC Eigen3::Eigen TBB::tbb ${CMAKE_DL_LIBS})
+
+# libspall: the core plus the built-in engines (engines/CMakeLists.txt adds their objects). Shared,
+# so plugins loaded at run time link against the same registry and types as the host, and every
+# engine's self-registration line is part of the library (no archive member is left out).
+add_library(spall SHARED $<TARGET_OBJECTS:spall_core>)
 add_library(spall::spall ALIAS spall)
 target_include_directories(spall PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

@@ -105,6 +105,25 @@ void Config::merge(const Config& other) {
   for (const auto& [k, e] : other.entries_) entries_[k] = Entry{e.value, e.origin};
 }
 
+std::string Config::value(const std::string& key) const {
+  const auto it = entries_.find(key);
+  return it == entries_.end() ? "" : it->second.value;
+}
+
+void Config::renameSection(const std::string& from, const std::string& to) {
+  if (!hasSection(from)) return;
+  if (hasSection(to))
+    throw ConfigError("[" + from + "] is the old name of [" + to + "]: give only [" + to + "]");
+  const std::string prefix = from + ".";
+  for (auto it = entries_.lower_bound(prefix);
+       it != entries_.end() && it->first.rfind(prefix, 0) == 0;) {
+    Entry e = it->second;
+    e.origin += " ([" + from + "], now [" + to + "])";
+    entries_[to + "." + it->first.substr(prefix.size())] = e;
+    it = entries_.erase(it);
+  }
+}
+
 bool Config::hasSection(const std::string& section) const {
   const auto it = entries_.lower_bound(section + ".");
   return it != entries_.end() && it->first.rfind(section + ".", 0) == 0;
@@ -127,9 +146,25 @@ void Config::fail(const std::string& key, const std::string& what) const {
   throw ConfigError(where + key + ": " + what);
 }
 
+namespace {
+// Units are written in the doc text as "[m]", "[N/m]", "[-]": the first bracket.
+std::string unitOf(const std::string& doc) {
+  const auto open = doc.find('[');
+  const auto close = doc.find(']', open);
+  if (open == std::string::npos || close == std::string::npos) return "";
+  return doc.substr(open + 1, close - open - 1);
+}
+
+std::string rangeText(const Range& r) {
+  return std::isinf(r.lo) && std::isinf(r.hi) ? "" : r.describe();
+}
+} // namespace
+
 std::optional<std::string> Config::take(const std::string& key, const std::string& def,
-                                        const std::string& doc) {
-  docs_.push_back({key, def, doc});
+                                        const std::string& doc, const std::string& type,
+                                        const std::string& range,
+                                        const std::vector<std::string>& choices, bool required) {
+  docs_.push_back({key, def, doc, type, range, choices, unitOf(doc), required});
   const auto it = entries_.find(key);
   if (it == entries_.end()) {
     effective_[key] = def;
@@ -141,7 +176,7 @@ std::optional<std::string> Config::take(const std::string& key, const std::strin
 }
 
 double Config::real(const std::string& key, double def, Range r, const std::string& doc) {
-  const auto v = take(key, numberText(def), doc);
+  const auto v = take(key, numberText(def), doc, "real", rangeText(r));
   if (!v) return def;
   double x;
   if (!parseDouble(*v, x)) fail(key, "'" + *v + "' is not a number");
@@ -150,13 +185,16 @@ double Config::real(const std::string& key, double def, Range r, const std::stri
 }
 
 double Config::requiredReal(const std::string& key, Range r, const std::string& doc) {
-  if (!has(key)) throw ConfigError(key + ": required value missing (" + doc + ")");
+  if (!has(key)) {
+    take(key, "", doc, "real", rangeText(r), {}, true);
+    throw ConfigError(key + ": required value missing (" + doc + ")");
+  }
   return real(key, 0, r, doc);
 }
 
 std::int64_t Config::integer(const std::string& key, std::int64_t def, Range r,
                              const std::string& doc) {
-  const auto v = take(key, std::to_string(def), doc);
+  const auto v = take(key, std::to_string(def), doc, "integer", rangeText(r));
   if (!v) return def;
   char* end = nullptr;
   errno = 0;
@@ -169,7 +207,7 @@ std::int64_t Config::integer(const std::string& key, std::int64_t def, Range r,
 }
 
 bool Config::boolean(const std::string& key, bool def, const std::string& doc) {
-  const auto v = take(key, def ? "true" : "false", doc);
+  const auto v = take(key, def ? "true" : "false", doc, "boolean");
   if (!v) return def;
   if (*v == "true" || *v == "yes" || *v == "1" || *v == "on") return true;
   if (*v == "false" || *v == "no" || *v == "0" || *v == "off") return false;
@@ -177,12 +215,12 @@ bool Config::boolean(const std::string& key, bool def, const std::string& doc) {
 }
 
 std::string Config::text(const std::string& key, const std::string& def, const std::string& doc) {
-  return take(key, def, doc).value_or(def);
+  return take(key, def, doc, "text").value_or(def);
 }
 
 std::string Config::choice(const std::string& key, const std::string& def,
                            const std::vector<std::string>& options, const std::string& doc) {
-  const std::string v = text(key, def, doc);
+  const std::string v = take(key, def, doc, "choice", "", options).value_or(def);
   if (std::find(options.begin(), options.end(), v) == options.end()) {
     std::string list;
     for (const auto& o : options) list += (list.empty() ? "" : ", ") + o;
@@ -191,19 +229,25 @@ std::string Config::choice(const std::string& key, const std::string& def,
   return v;
 }
 
-std::vector<std::string> Config::words(const std::string& key, const std::string& def,
-                                       const std::string& doc) {
-  std::string v = text(key, def, doc);
+namespace {
+std::vector<std::string> splitWords(std::string v) {
   std::replace(v.begin(), v.end(), ',', ' ');
   std::istringstream in(v);
   std::vector<std::string> out;
   for (std::string w; in >> w;) out.push_back(w);
   return out;
 }
+} // namespace
+
+std::vector<std::string> Config::words(const std::string& key, const std::string& def,
+                                       const std::string& doc) {
+  return splitWords(take(key, def, doc, "words").value_or(def));
+}
 
 Vec3 Config::vec3(const std::string& key, const Vec3& def, const std::string& doc) {
-  const auto w =
-      words(key, numberText(def.x()) + " " + numberText(def.y()) + " " + numberText(def.z()), doc);
+  const std::string defText =
+      numberText(def.x()) + " " + numberText(def.y()) + " " + numberText(def.z());
+  const auto w = splitWords(take(key, defText, doc, "vec3").value_or(defText));
   Vec3 out;
   if (w.size() != 3) fail(key, "expected three numbers 'x y z'");
   for (int k = 0; k < 3; ++k)
@@ -212,11 +256,12 @@ Vec3 Config::vec3(const std::string& key, const Vec3& def, const std::string& do
 }
 
 std::optional<double> Config::realOrAuto(const std::string& key, Range r, const std::string& doc) {
-  if (!has(key) || entries_.at(key).value == "auto") {
-    take(key, "auto", doc);
-    return std::nullopt;
-  }
-  return real(key, 0, r, doc);
+  const auto v = take(key, "auto", doc, "real_or_auto", rangeText(r));
+  if (!v || *v == "auto") return std::nullopt;
+  double x;
+  if (!parseDouble(*v, x)) fail(key, "'" + *v + "' is not a number or auto");
+  if (!r.contains(x)) fail(key, *v + " is out of range (must be " + r.describe() + ")");
+  return x;
 }
 
 void Config::checkAllUsed() const {

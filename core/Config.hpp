@@ -35,6 +35,11 @@ public:
   void merge(const Config& other);
 
   bool has(const std::string& key) const { return entries_.count(key) != 0; }
+  // The text given for key ("" if none), without marking it used.
+  std::string value(const std::string& key) const;
+  // Moves every key of [from] to [to] (an old section name kept working); ConfigError if both
+  // are given.
+  void renameSection(const std::string& from, const std::string& to);
   bool hasSection(const std::string& section) const;
   // Section names that start with prefix, e.g. "material." -> {"material.0", ...}, sorted.
   std::vector<std::string> sectionsWithPrefix(const std::string& prefix) const;
@@ -57,8 +62,14 @@ public:
   void checkAllUsed() const;
   // Effective parameters (value used for every key read, defaults included), sorted by key.
   const std::map<std::string, std::string>& effective() const { return effective_; }
+  // The record of one parameter read, for --list-engines: what a getter was told.
   struct Doc {
     std::string key, def, doc;
+    std::string type;                 // real, integer, boolean, text, choice, vec3, words, ...
+    std::string range;                // e.g. "> 0" (numbers), empty if any value
+    std::vector<std::string> choices; // choice only
+    std::string unit;                 // the first "[...]" of doc, e.g. "m", "-"; empty if none
+    bool required = false;
   };
   const std::vector<Doc>& docs() const { return docs_; }
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
@@ -68,8 +79,12 @@ private:
     std::string value, origin;
     mutable bool used = false;
   };
+  // Records the parameter (Doc) and returns its value if given.
   std::optional<std::string> take(const std::string& key, const std::string& def,
-                                  const std::string& doc);
+                                  const std::string& doc, const std::string& type,
+                                  const std::string& range = "",
+                                  const std::vector<std::string>& choices = {},
+                                  bool required = false);
   std::map<std::string, Entry> entries_;
   std::map<std::string, std::string> effective_;
   std::vector<Doc> docs_;

@@ -51,6 +51,17 @@ public:
   virtual void reportEnergy(const Scene&, EnergyLedger&) const {}
   // Results to merge into summary.json (key -> JSON value text).
   virtual void reportSummary(const Scene&, std::map<std::string, std::string>&) const {}
+  // Lines for the run's report on stdout after the run ("  ..." each, ending in a newline).
+  virtual std::string report(const Scene&) const { return ""; }
+  // A few words for the progress line of a long run (e.g. load and depth).
+  virtual std::string progress(const Scene&) const { return ""; }
+  // Ends the run by itself (Scene::requestStop), so run.steps = until_stop may rely on it.
+  virtual bool endsRun() const { return false; }
+  // Reads the committed per-pair contact forces (Scene::contactForceOn): the contact laws then
+  // fill them at setup and once per step.
+  virtual bool readsContactForces() const { return false; }
+  // A contact law: adds its committed per-pair forces into Scene::committedPairForces().
+  virtual bool fillsContactForces() const { return false; }
 
   const std::string& label() const { return label_; }
   void setLabel(std::string l) { label_ = std::move(l); }

@@ -2,8 +2,13 @@
 #include "core/Error.hpp"
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace spall {
+
+double solidSphereMass(double rho, double r) {
+  return rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
 
 Index placeTouching(Scene& scene, Index tool, const Vec3& direction, double gap) {
   Bodies& b = scene.bodies;

@@ -1,17 +1,29 @@
 #include "core/Registry.hpp"
 #include "core/Error.hpp"
+#include <cstdio>
+#include <cstdlib>
 #include <dlfcn.h>
 #include <filesystem>
 
 namespace spall {
 
-Registry& Registry::global() {
-  static Registry r = [] {
-    Registry b;
-    registerBuiltinEngines(b);
-    return b;
-  }();
+Registry& Registry::builtins() {
+  static Registry r; // a function-local static: ready whatever the static initialisation order
   return r;
+}
+
+Registry& Registry::global() {
+  static Registry r = builtins();
+  return r;
+}
+
+BuiltinEngine::BuiltinEngine(const char* name, const char* summary, EngineFactory make) {
+  try {
+    Registry::builtins().add(name, summary, std::move(make));
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "spall: %s\n", e.what());
+    std::abort();
+  }
 }
 
 void Registry::add(const std::string& name, const std::string& summary, EngineFactory f) {

@@ -1,6 +1,9 @@
 #pragma once
-// Creates engines by name. Built-in engines register in engines/Builtin.cpp; plugins (shared
-// libraries) export `extern "C" void spall_register_engines(spall::Registry&)`.
+// Creates engines by name. A built-in engine registers itself with one line beside its class, at
+// namespace scope in its own .cpp:
+//   SPALL_REGISTER_ENGINE(BondForce, "bond_force", "sine-law cohesive bonds with rupture");
+// Core knows no engine by name. Plugins (shared libraries) export
+// `extern "C" void spall_register_engines(spall::Registry&)`.
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
 #include <functional>
@@ -17,7 +20,10 @@ using EngineFactory = std::function<std::unique_ptr<Engine>(Params&)>;
 
 class Registry {
 public:
-  static Registry& global(); // built-ins registered on first use
+  // The built-in engines: every SPALL_REGISTER_ENGINE line linked into the program.
+  static Registry& builtins();
+  // The process's registry: a copy of the built-ins taken at first use, plus loaded plugins.
+  static Registry& global();
   void add(const std::string& name, const std::string& summary, EngineFactory f);
   bool has(const std::string& name) const;
   // Throws ConfigError for an unknown name, listing the known ones.
@@ -37,6 +43,16 @@ private:
   std::set<std::string> loaded_; // plugin files already loaded
 };
 
-void registerBuiltinEngines(Registry& r); // engines/Builtin.cpp
+// Adds one built-in at static initialisation (SPALL_REGISTER_ENGINE). A name registered twice is
+// a programming error: it prints one line and aborts before main.
+struct BuiltinEngine {
+  BuiltinEngine(const char* name, const char* summary, EngineFactory make);
+};
 
 } // namespace spall
+
+#define SPALL_REGISTER_ENGINE(Class, name, summary)                                                \
+  static const ::spall::BuiltinEngine spallBuiltin_##Class(                                        \
+      name, summary, [](::spall::Params& p) -> std::unique_ptr<::spall::Engine> {                  \
+        return std::make_unique<Class>(p);                                                         \
+      })

@@ -2,6 +2,7 @@
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
 #include "core/Json.hpp"
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -39,8 +40,14 @@ Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg)
   scene_.rng = Rng(seed_);
   scene_.outputDir =
       run.text("output", "out/run", "output directory (created; files in it are replaced)");
-  steps_ = run.integer("steps", 1000, Range::closed(1, kMaxSteps),
-                       "number of time steps (if duration not given)");
+  const char* stepsDoc =
+      "number of time steps (if duration not given), or until_stop: until an "
+      "engine ends the run (e.g. indenter_controller at the end of its schedule)";
+  untilStop_ = cfg.value("run.steps") == "until_stop";
+  if (untilStop_)
+    run.text("steps", "1000", stepsDoc);
+  else
+    steps_ = run.integer("steps", 1000, Range::closed(1, kMaxSteps), stepsDoc);
   if (cfg.has("run.duration"))
     duration_ = run.real("duration", 0, Range::positive(), "simulated time [s]; overrides steps");
   run.text("preset", "", "preset of the scene executable (set by --preset)");
@@ -49,6 +56,12 @@ Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg)
   plugins.insert(plugins.end(), opt.plugins.begin(), opt.plugins.end());
   for (const auto& p : plugins) reg.loadPlugin(p);
   build_ = buildScene(cfg, scene_, seed_, reg);
+  if (duration_) untilStop_ = false;
+  const auto& engines = scene_.engines();
+  if (untilStop_ &&
+      std::none_of(engines.begin(), engines.end(), [](const auto& e) { return e->endsRun(); }))
+    throw ConfigError("run.steps = until_stop, but no engine in engines.list ends the run (such "
+                      "as indenter_controller): give a number of steps or run.duration");
   refuseFinishedRun(scene_.outputDir, overwrite_);
 }
 
@@ -66,18 +79,22 @@ void Runner::execute() {
   }
   const bool tty = progress_ && ::isatty(2);
   auto lastPrint = t0;
-  while (scene_.stepIndex < total && !scene_.stopRequested()) {
+  while ((untilStop_ || scene_.stepIndex < total) && !scene_.stopRequested()) {
     scene_.step();
     const auto now = std::chrono::steady_clock::now();
     if (tty && now - lastPrint > std::chrono::milliseconds(500)) {
       lastPrint = now;
+      std::string extra;
+      for (const auto& e : scene_.engines()) extra += e->progress(scene_);
       const double el = std::chrono::duration<double>(now - t0).count();
       const double eta = el / static_cast<double>(scene_.stepIndex) *
                          static_cast<double>(total - scene_.stepIndex);
-      std::fprintf(stderr, "\rstep %lld/%lld  t %.4g s  broken %zu  %s ETA %.0f s   ",
-                   static_cast<long long>(scene_.stepIndex), static_cast<long long>(total),
-                   scene_.time, scene_.ruptures.size(),
-                   progressExtra ? progressExtra(scene_).c_str() : "", eta);
+      std::fprintf(stderr, "\rstep %lld", static_cast<long long>(scene_.stepIndex));
+      if (!untilStop_) std::fprintf(stderr, "/%lld", static_cast<long long>(total));
+      std::fprintf(stderr, "  t %.4g s  broken %zu  %s", scene_.time, scene_.ruptures.size(),
+                   extra.c_str());
+      if (!untilStop_) std::fprintf(stderr, "ETA %.0f s", eta);
+      std::fprintf(stderr, "   ");
     }
   }
   if (tty) std::fprintf(stderr, "\n");
@@ -103,7 +120,7 @@ void writeFinalCsv(const Scene& s, const std::string& path) {
   f.commit();
 }
 
-void Runner::writeSummary(const std::map<std::string, std::string>& extra) const {
+void Runner::writeSummary() const {
   std::map<std::string, std::string> params;
   for (const auto& [k, v] : cfg_.effective()) params[k] = json::quote(v);
   std::map<std::string, std::string> out = build_.summary;
@@ -117,15 +134,25 @@ void Runner::writeSummary(const std::map<std::string, std::string>& extra) const
   out["wall_time_s"] = json::number(wall_);
   out["bodies"] = std::to_string(scene_.bodies.size());
   out["ruptures"] = std::to_string(scene_.ruptures.size());
+  out["broken_bonds"] = std::to_string(scene_.ruptures.size());
   std::vector<std::string> files;
   if (dir_)
     for (const auto& f : dir_->files()) files.push_back(json::quote(f));
   out["files"] = json::array(files);
   out["stop_reason"] = json::quote(scene_.stopRequested() ? scene_.stopReason() : "completed");
   for (const auto& e : scene_.engines()) e->reportSummary(scene_, out);
-  for (const auto& [k, v] : extra) out[k] = v;
   // Written last: its presence marks the run as finished.
   writeFileAtomically(scene_.outputDir + "/" + kCompletionMarker, json::object(out) + "\n");
+}
+
+void Runner::printReport(const std::string& exe) const {
+  const Scene& s = scene_;
+  std::printf("%s: %lld steps (%.4g ns), %zu bodies, %zu bonds broken, wall %.1f s (%s)\n",
+              exe.c_str(), static_cast<long long>(s.stepIndex), s.time * 1e9, s.bodies.size(),
+              s.ruptures.size(), wall_, s.stopRequested() ? s.stopReason().c_str() : "completed");
+  for (const auto& note : build_.notes) std::printf("  %s\n", note.c_str());
+  for (const auto& e : s.engines()) std::fputs(e->report(s).c_str(), stdout);
+  std::printf("  results in %s\n", s.outputDir.c_str());
 }
 
 } // namespace spall

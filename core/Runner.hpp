@@ -7,7 +7,6 @@
 #include "core/Parallel.hpp"
 #include "core/RunDirectory.hpp"
 #include "core/SceneFile.hpp"
-#include <functional>
 #include <map>
 #include <memory>
 
@@ -30,13 +29,15 @@ public:
   Scene& scene() { return scene_; }
   const BuildReport& build() const { return build_; }
   const std::string& outputDir() const { return scene_.outputDir; }
-  // setup, steps until run.steps / run.duration or a stop request, finish, final.csv.
+  // setup, steps until run.steps / run.duration or a stop request (run.steps = until_stop: the
+  // stop request only), finish, final.csv.
   void execute();
-  // summary.json: parameters, run facts, engine reports and `extra` (JSON values).
-  void writeSummary(const std::map<std::string, std::string>& extra = {}) const;
+  // summary.json: parameters, run facts, the generators' and engines' reports.
+  void writeSummary() const;
+  // The report on stdout: "<exe>: steps, time, bodies, broken bonds, wall time (why it ended)",
+  // the generators' notes, every engine's report lines, and where the results are.
+  void printReport(const std::string& exe) const;
   double wallSeconds() const { return wall_; }
-  // Scene-specific fields for the progress line (e.g. load and depth).
-  std::function<std::string(const Scene&)> progressExtra;
 
 private:
   Config& cfg_;
@@ -44,6 +45,7 @@ private:
   Scene scene_;
   BuildReport build_;
   std::int64_t steps_ = 0;
+  bool untilStop_ = false; // run.steps = until_stop
   std::optional<double> duration_;
   std::uint64_t seed_ = 0;
   bool progress_;

@@ -1,6 +1,7 @@
 #include "core/Scene.hpp"
 #include "core/Error.hpp"
 #include <algorithm>
+#include <stdexcept>
 
 namespace spall {
 
@@ -49,6 +50,16 @@ void Scene::setup() {
   if (integrators != 1)
     throw ConfigError("engines.list needs exactly one integrator (rk4 or velocity_verlet), found " +
                       std::to_string(integrators));
+  const Engine* reader = nullptr;
+  bool filled = false;
+  for (auto* e : stepOrder_) {
+    if (e->readsContactForces() && !reader) reader = e;
+    filled |= e->fillsContactForces();
+  }
+  if (reader && !filled)
+    throw ConfigError(reader->label() + " reads the contact forces: add a contact law (hertz_law) "
+                                        "to engines.list");
+  contactForcesWanted_ |= reader != nullptr;
   // Setup in an order where engines can rely on earlier stages: collider before integrator.
   std::vector<Engine*> setupOrder = stepOrder_;
   std::stable_sort(setupOrder.begin(), setupOrder.end(), [](Engine* a, Engine* b) {
@@ -81,6 +92,47 @@ void Scene::evaluateForces(const State& s, std::vector<Vec3>& f) {
 
 void Scene::acceptEvaluation(double weightSeconds) {
   for (auto* e : forceEngines_) e->acceptEvaluation(weightSeconds);
+}
+
+// The array belongs to one (step, collider rebuild): the first contact law to fill it in a new
+// one starts from zero, later ones add.
+bool Scene::pairForcesCurrent() const {
+  return pairForcesOf_ == std::pair{stepIndex, contacts.rebuilds} &&
+         pairForces_.size() == contacts.size();
+}
+
+std::vector<Vec3>& Scene::committedPairForces() {
+  if (!pairForcesCurrent()) {
+    pairForces_.assign(contacts.size(), Vec3::Zero());
+    pairForcesOf_ = {stepIndex, contacts.rebuilds};
+  }
+  return pairForces_;
+}
+
+const std::vector<Vec3>& Scene::pairForces() const {
+  if (!pairForcesCurrent())
+    throw std::logic_error("contact forces of step " + std::to_string(stepIndex) +
+                           " were not filled: an engine reading them must say so "
+                           "(Engine::readsContactForces) or call Scene::requestContactForces()");
+  return pairForces_;
+}
+
+Vec3 Scene::contactForceOn(Index body) const {
+  const auto& f = pairForces();
+  const Csr& g = contacts.byBody;
+  Vec3 sum = Vec3::Zero();
+  for (auto e = g.start[body]; e < g.start[body + 1]; ++e)
+    sum += Csr::sign(g.entry[e]) * f[Csr::interaction(g.entry[e])];
+  return sum;
+}
+
+std::size_t Scene::contactsOf(Index body) const {
+  const auto& f = pairForces();
+  const Csr& g = contacts.byBody;
+  std::size_t n = 0;
+  for (auto e = g.start[body]; e < g.start[body + 1]; ++e)
+    n += f[Csr::interaction(g.entry[e])].squaredNorm() > 0;
+  return n;
 }
 
 double Scene::kineticEnergy() const {

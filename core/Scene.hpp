@@ -7,6 +7,7 @@
 #include "core/Material.hpp"
 #include "core/Rng.hpp"
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace spall {
@@ -27,9 +28,12 @@ public:
 
   void addEngine(std::unique_ptr<Engine> e);
   const std::vector<std::unique_ptr<Engine>>& engines() const { return engines_; }
-  template <class T> T* find() const {
+  // The engine of type T labelled `label` (its engines.list label, "type:label"), or with an
+  // empty label the first engine of type T; nullptr if there is none.
+  template <class T = Engine> T* find(const std::string& label = "") const {
     for (auto& e : engines_)
-      if (auto* p = dynamic_cast<T*>(e.get())) return p;
+      if (auto* p = dynamic_cast<T*>(e.get()); p && (label.empty() || e->label() == label))
+        return p;
     return nullptr;
   }
 
@@ -47,6 +51,17 @@ public:
   bool stopRequested() const { return !stopReason_.empty(); }
   const std::string& stopReason() const { return stopReason_; }
 
+  // Contact forces at the committed state: per candidate pair (force on the pair's i, aligned
+  // with `contacts`), filled by the contact laws at setup and after every step when an engine
+  // reads them (Engine::readsContactForces) or requestContactForces() was called before setup.
+  void requestContactForces() { contactForcesWanted_ = true; }
+  bool contactForcesWanted() const { return contactForcesWanted_; }
+  // For contact laws: this step's array to add into (zeroed at its first call in a step).
+  std::vector<Vec3>& committedPairForces();
+  const std::vector<Vec3>& pairForces() const; // throws std::logic_error if not filled
+  Vec3 contactForceOn(Index body) const;       // sum over the body's pairs [N]
+  std::size_t contactsOf(Index body) const;    // the body's pairs with a nonzero force
+
   EnergyLedger energy() const; // includes kinetic under potential["kinetic"]
   double kineticEnergy() const;
   const Material& material(std::int32_t id) const;
@@ -57,6 +72,10 @@ private:
   std::vector<ForceEngine*> forceEngines_;
   std::string stopReason_;
   bool isSetUp_ = false;
+  bool contactForcesWanted_ = false;
+  std::vector<Vec3> pairForces_;
+  std::pair<std::int64_t, std::int64_t> pairForcesOf_{-1, -1}; // (stepIndex, contacts.rebuilds)
+  bool pairForcesCurrent() const;
 };
 
 } // namespace spall

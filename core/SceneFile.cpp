@@ -4,6 +4,7 @@
 #include "core/MemoryBudget.hpp"
 #include "core/ParticleCsv.hpp"
 #include "core/Placement.hpp"
+#include "core/Projectile.hpp"
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -155,6 +156,14 @@ BuildReport buildScene(Config& c, Scene& s, std::uint64_t seed, const Registry& 
     spheres.push_back(readSphere(c, s, sec));
     if (lattice) checkToolFitsBox(c, spheres.back(), *lattice);
   }
+  c.renameSection("impact", "projectile");
+  std::optional<Projectile> projectile;
+  if (c.hasSection("projectile")) {
+    if (!lattice)
+      throw ConfigError("[projectile] needs a [lattice] sample (the box sets the projectile's "
+                        "radius and aim)");
+    projectile = readProjectile(c, s, *lattice);
+  }
   if (!lattice && !csv && spheres.empty())
     throw ConfigError("the scene has no bodies: add [lattice], [particles_csv] or [sphere.NAME]");
   buildEngines(c, s, r);
@@ -189,6 +198,11 @@ BuildReport buildScene(Config& c, Scene& s, std::uint64_t seed, const Registry& 
     const Index k = s.bodies.add(sp.body);
     if (sp.touch) placeTouching(s, k, sp.direction, sp.gap);
     rep.spheres[sp.name] = k;
+  }
+  if (projectile) {
+    rep.spheres["projectile"] = addProjectile(s, *projectile);
+    rep.summary["projectile"] = projectile->summary;
+    rep.notes.push_back(projectile->note);
   }
   return rep;
 }

@@ -4,6 +4,7 @@
 //   [lattice]         a bonded porous block (core/Microstructure)
 //   [particles_csv]   spheres from a CSV file (core/ParticleCsv)
 //   [sphere.NAME]     single spheres: indenter, projectile, ...
+//   [projectile]      a projectile aimed at the [lattice] box (core/Projectile.hpp)
 //   [engines] list    the ordered engine list; each engine's parameters in its own section
 #include "core/Config.hpp"
 #include "core/Microstructure.hpp"
@@ -12,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace spall {
 
@@ -19,6 +21,7 @@ struct BuildReport {
   std::optional<LatticeReport> lattice;
   std::map<std::string, Index> spheres;       // name -> body index
   std::map<std::string, std::string> summary; // JSON values for summary.json
+  std::vector<std::string> notes;             // lines for the run's report
 };
 
 void readMaterials(Config& c, Scene& s);

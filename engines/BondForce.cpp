@@ -2,6 +2,7 @@
 #include "core/Error.hpp"
 #include "core/Json.hpp"
 #include "core/Parallel.hpp"
+#include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include <cmath>
 #include <map>
@@ -222,5 +223,7 @@ void BondForce::reportSummary(const Scene& s, std::map<std::string, std::string>
   }
   out["bond_classes"] = json::array(classes);
 }
+
+SPALL_REGISTER_ENGINE(BondForce, "bond_force", "sine-law cohesive bonds with rupture (MODEL §3)");
 
 } // namespace spall

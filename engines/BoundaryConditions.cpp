@@ -1,6 +1,7 @@
 #include "engines/BoundaryConditions.hpp"
 #include "core/Error.hpp"
 #include "core/Json.hpp"
+#include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include <algorithm>
 
@@ -51,5 +52,8 @@ void BoundaryConditions::reportSummary(const Scene&,
                                        std::map<std::string, std::string>& out) const {
   out["fixed_particles"] = std::to_string(fixed_);
 }
+
+SPALL_REGISTER_ENGINE(BoundaryConditions, "boundary_conditions",
+                      "fix the outer particle layer of chosen faces (MODEL §7)");
 
 } // namespace spall

@@ -1,8 +1,30 @@
-# Built-in engines are part of libspall (one file pair per engine, named after what it models).
-target_sources(spall PRIVATE
-  BondForce.cpp BoundaryConditions.cpp Builtin.cpp Collider.cpp EnergyTracker.cpp HertzLaw.cpp
-  HertzValidity.cpp Integrator.cpp LocalDamper.cpp Rk4Integrator.cpp RuptureLog.cpp SpatialHash.cpp
-  VelocityVerlet.cpp)
-include(vtk.cmake)
-include(indentation.cmake OPTIONAL) # indenter load schedule and controller
-include(impact.cmake OPTIONAL)      # fragment (spall) detection
+# The built-in engines: one file pair per engine, named after what it models; each registers
+# itself with one SPALL_REGISTER_ENGINE line in its .cpp. A new engine is one line here.
+add_library(spall_engines OBJECT
+  BondForce.cpp
+  BoundaryConditions.cpp
+  Collider.cpp
+  EnergyTracker.cpp
+  HertzLaw.cpp
+  HertzValidity.cpp
+  ImpactRecorder.cpp
+  IndenterController.cpp
+  IndenterLoad.cpp
+  Integrator.cpp
+  LocalDamper.cpp
+  OliverPharrAnalysis.cpp
+  Rk4Integrator.cpp
+  RuptureLog.cpp
+  SpallDetector.cpp
+  SpatialHash.cpp
+  VelocityVerlet.cpp
+  VtkErrors.cpp
+  VtkReader.cpp
+  VtkRecorder.cpp)
+target_link_libraries(spall_engines PUBLIC spall_core)
+target_sources(spall PRIVATE $<TARGET_OBJECTS:spall_engines>)
+
+# VTK stays in the adapter (VtkRecorder.cpp, VtkErrors.cpp, VtkReader.cpp): no other file includes its headers.
+target_link_libraries(spall_engines PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_link_libraries(spall PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+vtk_module_autoinit(TARGETS spall_engines MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -2,6 +2,7 @@
 #include "core/Error.hpp"
 #include "core/Json.hpp"
 #include "core/Parallel.hpp"
+#include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include <algorithm>
 #include <cmath>
@@ -108,5 +109,7 @@ void Collider::reportSummary(const Scene& s, std::map<std::string, std::string>&
   out["collider_skin_m"] = json::number(skin_);
   out["collider_occupied_cells"] = std::to_string(grid_.occupiedCells());
 }
+
+SPALL_REGISTER_ENGINE(Collider, "collider", "cell-list contact candidates with a Verlet skin");
 
 } // namespace spall

@@ -1,5 +1,6 @@
 #include "engines/EnergyTracker.hpp"
 #include "core/Json.hpp"
+#include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include <cmath>
 
@@ -57,5 +58,7 @@ void EnergyTracker::reportSummary(const Scene&, std::map<std::string, std::strin
   out["energy_final_J"] = json::number(last_);
   out["energy_max_drift_J"] = json::number(maxDrift_);
 }
+
+SPALL_REGISTER_ENGINE(EnergyTracker, "energy_tracker", "energy balance time series (energy.csv)");
 
 } // namespace spall

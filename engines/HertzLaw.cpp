@@ -1,6 +1,7 @@
 #include "engines/HertzLaw.hpp"
 #include "core/Error.hpp"
 #include "core/Parallel.hpp"
+#include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include "engines/Collider.hpp"
 #include <algorithm>
@@ -25,6 +26,7 @@ void HertzLaw::setup(Scene& s) {
     }
   validity_ = HertzValidity();
   validity_.observe(s); // the initial state (the collider is set up before force engines)
+  fillCommitted(s);
 }
 
 void HertzLaw::finish(Scene&) {
@@ -87,21 +89,20 @@ void HertzLaw::addForces(const Scene& s, const State& st, Vec3* f) {
       1024);
 }
 
-Vec3 HertzLaw::contactForceOn(const Scene& s, Index body) const {
+// Once per step, and only when an engine reads them: the pair forces at the committed state.
+void HertzLaw::fillCommitted(Scene& s) const {
+  if (!s.contactForcesWanted()) return;
   const auto& c = s.contacts;
-  Vec3 sum = Vec3::Zero();
-  for (auto e = c.byBody.start[body]; e < c.byBody.start[body + 1]; ++e)
-    sum += Csr::sign(c.byBody.entry[e]) *
-           pairForce(s, s.bodies.x.data(), Csr::interaction(c.byBody.entry[e]));
-  return sum;
-}
-
-std::size_t HertzLaw::contactsOf(const Scene& s, Index body) const {
-  const auto& c = s.contacts;
-  std::size_t n = 0;
-  for (auto e = c.byBody.start[body]; e < c.byBody.start[body + 1]; ++e)
-    n += pairForce(s, s.bodies.x.data(), Csr::interaction(c.byBody.entry[e])).squaredNorm() > 0;
-  return n;
+  const Vec3* x = s.bodies.x.data();
+  const bool cached = lawsOfRebuild_ == c.rebuilds && pairLaws_.size() == c.size();
+  auto& out = s.committedPairForces();
+  parallelFor(
+      c.size(),
+      [&](std::size_t p) {
+        out[p] += cached ? hertzForce(x[c.j[p]] - x[c.i[p]], pairLaws_[p].reach, pairLaws_[p].coef)
+                         : pairForce(s, x, p);
+      },
+      4096);
 }
 
 void HertzLaw::addStiffness(const Scene& s, std::vector<double>& rowSum) const {
@@ -131,5 +132,7 @@ void HertzLaw::reportEnergy(const Scene& s, EnergyLedger& l) const {
   }
   l.potential["contact"] += u;
 }
+
+SPALL_REGISTER_ENGINE(HertzLaw, "hertz_law", "frictionless Hertz contact (MODEL §4)");
 
 } // namespace spall

@@ -17,16 +17,18 @@ public:
   explicit HertzLaw(Params& p);
   void setup(Scene& s) override;
   void addForces(const Scene& s, const State& st, Vec3* f) override;
-  void step(Scene& s) override { validity_.observe(s); }
+  // Commit: the validity monitor and the committed-state pair forces (Scene::contactForceOn).
+  void step(Scene& s) override {
+    validity_.observe(s);
+    fillCommitted(s);
+  }
   void finish(Scene& s) override;
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
   void addStiffness(const Scene& s, std::vector<double>& rowSum) const override;
   void reportEnergy(const Scene& s, EnergyLedger& l) const override;
-  // Contact force on one body at the committed state (e.g. the indenter's reaction).
-  Vec3 contactForceOn(const Scene& s, Index body) const;
-  // Number of pairs overlapping at the committed state that involve body.
-  std::size_t contactsOf(const Scene& s, Index body) const;
+  // The validity monitor, of the committed state.
   const HertzValidity& validity() const { return validity_; }
+  bool fillsContactForces() const override { return true; }
 
 private:
   struct PairLaw {
@@ -36,6 +38,7 @@ private:
   PairLaw pairLaw(const Scene& s, std::size_t pair) const;
   Vec3 pairForce(const Scene& s, const Vec3* x, std::size_t pair) const; // on the pair's i
   double eStar(const Scene& s, std::size_t pair) const;
+  void fillCommitted(Scene& s) const;
   double stiffnessOverlap_; // overlap / R* assumed for the time-step estimate
   std::size_t nMat_ = 0;
   std::vector<double> eStarTable_;

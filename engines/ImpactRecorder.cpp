@@ -4,9 +4,9 @@
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include "engines/HertzLaw.hpp"
-#include "engines/SpallDetector.hpp"
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace spall {
@@ -16,8 +16,10 @@ ImpactRecorder::ImpactRecorder(Params& p)
                           "steps between rows of impact.csv (peaks are tracked every step)")) {}
 
 void ImpactRecorder::setup(Scene& s) {
+  // The contact force comes from the scene; the Hertz validity columns from the Hertz law.
   hertz_ = s.find<HertzLaw>();
-  if (!hertz_) throw ConfigError(label() + " needs hertz_law in engines.list (the contact force)");
+  if (!hertz_)
+    throw ConfigError(label() + " records the Hertz validity monitor: add hertz_law to engines.list");
   const Bodies& b = s.bodies;
   projectile_ = b.unique(BodyGroup::Projectile, label());
   surface_ = -std::numeric_limits<double>::infinity();
@@ -67,7 +69,7 @@ double ImpactRecorder::penetration(const Scene& s) const {
 }
 
 void ImpactRecorder::track(const Scene& s) {
-  lastForce_ = hertz_->contactForceOn(s, projectile_);
+  lastForce_ = s.contactForceOn(projectile_);
   const double f = lastForce_.norm();
   res_.inContactAtEnd = f > 0;
   if (f > 0) {
@@ -132,6 +134,11 @@ void ImpactRecorder::reportSummary(const Scene& s, std::map<std::string, std::st
   auto opt = [](const std::optional<double>& x) { return x ? json::number(*x) : "null"; };
   const double m = s.bodies.m[projectile_];
   const double vz0 = res_.initialVelocity.z();
+  // The scene's headline results at the top level; the details under "impact".
+  out["crater_depth_m"] = opt(res_.craterDepth);
+  out["penetration_max_m"] = json::number(res_.maxPenetration);
+  out["outcome"] = json::quote(res_.outcome);
+  out["final_velocity_m_s"] = vec(res_.finalVelocity);
   out["impact"] = json::object(
       {{"definitions",
         json::object(
@@ -171,17 +178,39 @@ void ImpactRecorder::reportSummary(const Scene& s, std::map<std::string, std::st
        {"broken_bonds", std::to_string(res_.brokenBonds)}});
 }
 
-namespace {
-template <class T> EngineFactory make() {
-  return [](Params& p) { return std::make_unique<T>(p); };
+std::string ImpactRecorder::progress(const Scene& s) const {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "pen %.4g nm  vz %.4g m/s ", penetration(s) * 1e9,
+                s.bodies.v[projectile_].z());
+  return buf;
 }
-} // namespace
 
-void registerImpactEngines(Registry& r) {
-  r.add("impact_recorder", "projectile trajectory, contact force and crater (impact.csv)",
-        make<ImpactRecorder>());
-  r.add("spall_detector", "detached fragments over intact bonds (fragments.csv)",
-        make<SpallDetector>());
+std::string ImpactRecorder::report(const Scene& s) const {
+  const ImpactResult& r = res_;
+  char buf[1024];
+  int n = std::snprintf(buf, sizeof buf,
+                        "  projectile: m = %.4g kg, v0 = (%.4g, %.4g, %.4g) m/s\n"
+                        "  max contact force %.4g mN at %.4g ns; max penetration %.4g nm at "
+                        "%.4g ns\n",
+                        s.bodies.m[projectile_], r.initialVelocity.x(), r.initialVelocity.y(),
+                        r.initialVelocity.z(), r.maxForce * 1e3, r.maxForceTime * 1e9,
+                        r.maxPenetration * 1e9, r.maxPenetrationTime * 1e9);
+  if (r.craterDepth)
+    n += std::snprintf(buf + n, sizeof buf - n,
+                       "  crater depth %.4g nm (mean %.4g nm over %zu surface particles)\n",
+                       *r.craterDepth * 1e9, r.craterMeanDepth * 1e9, r.craterParticles);
+  else
+    n += std::snprintf(buf + n, sizeof buf - n,
+                       "  crater depth: no surface particle under the impact point\n");
+  std::snprintf(buf + n, sizeof buf - n,
+                "  outcome %s: final velocity (%.4g, %.4g, %.4g) m/s%s; broken bonds %zu\n",
+                r.outcome.c_str(), r.finalVelocity.x(), r.finalVelocity.y(), r.finalVelocity.z(),
+                r.inContactAtEnd ? " (still in contact: run longer for the final velocity)" : "",
+                r.brokenBonds);
+  return buf;
 }
+
+SPALL_REGISTER_ENGINE(ImpactRecorder, "impact_recorder",
+                      "projectile trajectory, contact force and crater (impact.csv)");
 
 } // namespace spall

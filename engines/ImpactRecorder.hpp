@@ -1,7 +1,7 @@
 #pragma once
 // Impact recorder (MODEL.md §8, thesis 4.1.5, 4.4): follows the single body of group
-// "projectile" and writes impact.csv every `interval` steps (time, position, velocity, Hertz
-// contact force on the projectile, penetration, broken bonds, kinetic energy of the particles and
+// "projectile" and writes impact.csv every `interval` steps (time, position, velocity, contact
+// force on the projectile, penetration, broken bonds, kinetic energy of the particles and
 // of the projectile, and the Hertz validity monitor's current largest overlap / R* of tool and of
 // particle-particle contacts, MODEL §4). Peaks (contact force, penetration) are tracked every step,
 // so they do not depend on the interval. The surface normal is +z: the sample's top face is its
@@ -30,7 +30,6 @@
 namespace spall {
 
 class HertzLaw;
-class Registry;
 
 struct ImpactResult {
   Vec3 initialVelocity = Vec3::Zero(), finalVelocity = Vec3::Zero(); // [m/s]
@@ -54,18 +53,21 @@ public:
   void step(Scene& s) override;
   void finish(Scene& s) override;
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
+  bool readsContactForces() const override { return true; }
+  std::string progress(const Scene& s) const override;
+  std::string report(const Scene& s) const override;
   const ImpactResult& result() const { return res_; } // complete after finish
   Index projectile() const { return projectile_; }
   double touch() const { return touch_; }
 
 private:
+  const HertzLaw* hertz_ = nullptr; // validity monitor columns
   void track(const Scene& s);  // every step: peaks and contact times
   void record(const Scene& s); // a row of impact.csv
   double touchLevel(const Scene& s) const;
   double penetration(const Scene& s) const;
   std::int64_t interval_;
   CsvSeries csv_;
-  const HertzLaw* hertz_ = nullptr;
   Index projectile_ = -1;
   double surface_ = 0, bottom_ = 0; // initial top and bottom of the particles [m]
   double touch_ = 0;                // touch level z_t [m]
@@ -74,8 +76,5 @@ private:
   std::int64_t lastStep_ = -1;
   ImpactResult res_;
 };
-
-// Registers impact_recorder and spall_detector (engines/impact.cmake); called by Builtin.cpp.
-void registerImpactEngines(Registry& r);
 
 } // namespace spall

@@ -36,10 +36,11 @@ IndenterController::IndenterController(Params& p)
 }
 
 void IndenterController::setup(Scene& s) {
-  ind_ = s.bodies.unique(BodyGroup::Indenter, label());
+  // The contact force comes from the scene; the Hertz validity columns from the Hertz law.
   hertz_ = s.find<HertzLaw>();
   if (!hertz_)
-    throw ConfigError(label() + " measures the contact force: add hertz_law to engines.list");
+    throw ConfigError(label() + " records the Hertz validity monitor: add hertz_law to engines.list");
+  ind_ = s.bodies.unique(BodyGroup::Indenter, label());
   load_ = s.find<IndenterLoad>();
   Bodies& b = s.bodies;
   x0_ = b.x0[ind_];
@@ -84,7 +85,7 @@ double IndenterController::depth(const Scene& s) const {
 }
 
 double IndenterController::reaction(const Scene& s) const {
-  return -hertz_->contactForceOn(s, ind_).dot(dir_);
+  return -s.contactForceOn(ind_).dot(dir_);
 }
 
 double IndenterController::load(const Scene& s) const {
@@ -122,6 +123,8 @@ void IndenterController::record(const Scene& s) {
                           hertz_->validity().current(ContactClass::ParticleParticle)};
   if (lateral_) row.push_back((u - u.dot(dir_) * dir_).norm());
   csv_.row(row);
+  curve_.t.push_back(row[0]), curve_.P.push_back(row[1]), curve_.reaction.push_back(row[2]);
+  curve_.h.push_back(row[3]);
   lastRow_ = s.stepIndex;
 }
 
@@ -135,7 +138,7 @@ void IndenterController::step(Scene& s) {
     const Vec3 u = b.x[ind_] - x0_;
     driftMax_ = std::max(driftMax_, (u - u.dot(dir_) * dir_).norm());
   }
-  const bool inContact = hertz_->contactsOf(s, ind_) > 0;
+  const bool inContact = s.contactsOf(ind_) > 0;
   touched_ |= inContact;
   if (!hf_ && touched_ && !inContact && unloading(s)) {
     hf_ = h, lostTime_ = s.time, lostLoad_ = load(s);
@@ -153,6 +156,13 @@ void IndenterController::step(Scene& s) {
     if (lastRow_ != s.stepIndex) record(s);
   }
   if (s.stepIndex % interval_ == 0 && lastRow_ != s.stepIndex) record(s);
+}
+
+std::string IndenterController::progress(const Scene& s) const {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "P %.4g mN  h %.4g nm  schedule %.0f %% ", load(s) * 1e3,
+                depth(s) * 1e9, 100 * s.time / endTime());
+  return buf;
 }
 
 void IndenterController::finish(Scene& s) {
@@ -177,18 +187,7 @@ void IndenterController::reportSummary(const Scene&,
   if (lateral_) out["indenter_lateral_drift_max_m"] = json::number(driftMax_);
 }
 
-namespace {
-template <class T> EngineFactory make() {
-  return [](Params& p) { return std::make_unique<T>(p); };
-}
-} // namespace
-
-void registerIndentationEngines(Registry& r) {
-  r.add("indenter_load", "force-controlled nanoindentation load schedule P(t) (MODEL §9)",
-        make<IndenterLoad>());
-  r.add("indenter_controller",
-        "nanoindentation control (force or depth), ph.csv, contact loss (MODEL §9)",
-        make<IndenterController>());
-}
+SPALL_REGISTER_ENGINE(IndenterController, "indenter_controller",
+                      "nanoindentation control (force or depth), ph.csv, contact loss (MODEL §9)");
 
 } // namespace spall

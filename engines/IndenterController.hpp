@@ -8,7 +8,7 @@
 //   at the end of the next step is h(t + dt) exactly; the contact reaction is the measured force.
 //
 // Every `interval` steps ph.csv gets a row: time [s], load [N] (force mode: the applied P(t);
-// depth mode: the reaction), reaction [N] (Hertz contact force on the indenter, component
+// depth mode: the reaction), reaction [N] (contact force on the indenter, component
 // opposing the load direction, so it equals the load at equilibrium), depth [m] (displacement
 // along the load direction from the initial contact position, positive into the sample),
 // broken_bonds, kinetic_energy [J], overlap_over_r_star_tool and overlap_over_r_star_particle
@@ -18,6 +18,7 @@
 // Once unloading has begun, the indenter can lose contact and fly off (MODEL §9): the depth at
 // that moment is h_f, and the run stops there (after_contact_loss = stop) or the indenter is held
 // in place until the end of the schedule (hold). The run also stops at the end of the schedule.
+#include "analysis/OliverPharr.hpp"
 #include "core/Config.hpp"
 #include "core/CsvSeries.hpp"
 #include "core/Engine.hpp"
@@ -26,8 +27,8 @@
 namespace spall {
 
 class HertzLaw;
+
 class IndenterLoad;
-class Registry;
 
 class IndenterController : public Engine {
 public:
@@ -39,6 +40,9 @@ public:
   void finish(Scene& s) override;
   void reportEnergy(const Scene&, EnergyLedger& l) const override;
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
+  bool readsContactForces() const override { return true; }
+  bool endsRun() const override { return true; } // at the end of the schedule, or contact loss
+  std::string progress(const Scene& s) const override;
 
   Mode mode() const { return mode_; }
   // End of the depth schedule h(t) [s] (depth mode).
@@ -51,8 +55,11 @@ public:
   // the depth at the end of the hold at P_max).
   double maxDepth() const { return hMax_; }
   std::optional<double> finalDepth() const { return hf_; } // h_f, once contact was lost
+  // The rows of ph.csv so far (time, load, depth, reaction), for the analysis at the end of a run.
+  const analysis::PhCurve& curve() const { return curve_; }
 
 private:
+  const HertzLaw* hertz_ = nullptr; // validity monitor columns
   void record(const Scene& s);
   bool unloading(const Scene& s) const;
   double endTime() const;
@@ -64,7 +71,6 @@ private:
   Vec3 depthDir_;
   bool holdAfterLoss_;
 
-  const HertzLaw* hertz_ = nullptr;
   const IndenterLoad* load_ = nullptr;
   Index ind_ = -1;
   Vec3 dir_ = Vec3::Zero(), x0_ = Vec3::Zero();
@@ -77,10 +83,8 @@ private:
   double lostTime_ = 0, lostLoad_ = 0;
   double work_ = 0; // depth mode: work of the prescribed motion [J]
   CsvSeries csv_;
+  analysis::PhCurve curve_;
   std::int64_t lastRow_ = -1;
 };
-
-// Registers indenter_load and indenter_controller (called from engines/Builtin.cpp).
-void registerIndentationEngines(Registry& r);
 
 } // namespace spall

@@ -1,6 +1,7 @@
 #include "engines/IndenterLoad.hpp"
 #include "core/Error.hpp"
 #include "core/Json.hpp"
+#include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include "engines/Integrator.hpp"
 #include <algorithm>
@@ -117,5 +118,8 @@ void IndenterLoad::reportSummary(const Scene&, std::map<std::string, std::string
   out["load_schedule_end_s"] = json::number(endTime());
   out["load_external_work_J"] = json::number(work_);
 }
+
+SPALL_REGISTER_ENGINE(IndenterLoad, "indenter_load",
+                      "force-controlled nanoindentation load schedule P(t) (MODEL §9)");
 
 } // namespace spall

@@ -1,4 +1,5 @@
 #include "engines/LocalDamper.hpp"
+#include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -32,5 +33,7 @@ void LocalDamper::addForces(const Scene& s, const State& st, Vec3* f) {
       },
       std::plus<>());
 }
+
+SPALL_REGISTER_ENGINE(LocalDamper, "local_damper", "local non-viscous damping (MODEL §5)");
 
 } // namespace spall

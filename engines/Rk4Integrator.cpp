@@ -1,5 +1,6 @@
 #include "engines/Rk4Integrator.hpp"
 #include "core/Parallel.hpp"
+#include "core/Registry.hpp"
 #include "core/Scene.hpp"
 
 namespace spall {
@@ -37,5 +38,8 @@ void Rk4Integrator::step(Scene& s) {
       },
       2048);
 }
+
+SPALL_REGISTER_ENGINE(Rk4Integrator, "rk4",
+                      "classic fourth-order Runge-Kutta integrator (MODEL §6)");
 
 } // namespace spall

@@ -1,4 +1,5 @@
 #include "engines/RuptureLog.hpp"
+#include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include <cstdio>
 
@@ -25,5 +26,7 @@ void RuptureLog::finish(Scene& s) {
   step(s);
   file_->commit();
 }
+
+SPALL_REGISTER_ENGINE(RuptureLog, "rupture_log", "bond ruptures as they happen (ruptures.csv)");
 
 } // namespace spall

@@ -1,5 +1,6 @@
 #include "engines/SpallDetector.hpp"
 #include "core/Json.hpp"
+#include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include <algorithm>
 #include <numeric>
@@ -100,7 +101,10 @@ void SpallDetector::reportSummary(const Scene&, std::map<std::string, std::strin
   auto vec = [](const Vec3& v) {
     return json::array({json::number(v.x()), json::number(v.y()), json::number(v.z())});
   };
-  std::vector<std::string> list;
+  std::vector<std::string> list, sizes;
+  for (const Fragment& f : last_.fragments) sizes.push_back(std::to_string(f.size));
+  out["fragment_sizes"] = json::array(sizes);
+  out["free_particles"] = std::to_string(last_.freeParticles);
   for (const Fragment& f : last_.fragments)
     list.push_back(json::object({{"particles", std::to_string(f.size)},
                                  {"mass_kg", json::number(f.mass)},
@@ -119,5 +123,19 @@ void SpallDetector::reportSummary(const Scene&, std::map<std::string, std::strin
        {"first_detachment_time_s",
         firstDetachment_ ? json::number(*firstDetachment_) : std::string("null")}});
 }
+
+std::string SpallDetector::report(const Scene&) const {
+  const FragmentReport& f = last_;
+  std::string sizes;
+  for (std::size_t k = 0; k < f.fragments.size() && k < 10; ++k)
+    sizes += (k ? ", " : " (particles: ") + std::to_string(f.fragments[k].size);
+  if (!f.fragments.empty()) sizes += f.fragments.size() > 10 ? ", ...)" : ")";
+  return "  fragments " + std::to_string(f.fragments.size()) + sizes + "; free particles " +
+         std::to_string(f.freeParticles) + "; small clusters " + std::to_string(f.smallClusters) +
+         "\n";
+}
+
+SPALL_REGISTER_ENGINE(SpallDetector, "spall_detector",
+                      "detached fragments over intact bonds (fragments.csv)");
 
 } // namespace spall

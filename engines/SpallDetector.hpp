@@ -46,6 +46,7 @@ public:
   void step(Scene& s) override;
   void finish(Scene& s) override;
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
+  std::string report(const Scene& s) const override;
   const FragmentReport& last() const { return last_; }
 
 private:

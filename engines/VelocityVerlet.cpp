@@ -1,5 +1,6 @@
 #include "engines/VelocityVerlet.hpp"
 #include "core/Parallel.hpp"
+#include "core/Registry.hpp"
 #include "core/Scene.hpp"
 
 namespace spall {
@@ -27,5 +28,8 @@ void VelocityVerlet::step(Scene& s) {
       b.size(),
       [&](std::size_t i) { b.v[i] += 0.5 * h * acceleration(f_[i], b.m[i], b.blocked[i]); }, 2048);
 }
+
+SPALL_REGISTER_ENGINE(VelocityVerlet, "velocity_verlet",
+                      "velocity Verlet integrator (second order)");
 
 } // namespace spall

@@ -330,10 +330,8 @@ void VtkRecorder::reportSummary(const Scene&, std::map<std::string, std::string>
   out["vtk_frames"] = std::to_string(frames_);
 }
 
-void registerVtkRecorder(Registry& r) {
-  r.add("vtk_recorder",
-        "writes particles and bonds as .vtp frames with particles.pvd/bonds.pvd for ParaView",
-        [](Params& p) { return std::make_unique<VtkRecorder>(p); });
-}
+SPALL_REGISTER_ENGINE(
+    VtkRecorder, "vtk_recorder",
+    "writes particles and bonds as .vtp frames with particles.pvd/bonds.pvd for ParaView");
 
 } // namespace spall

@@ -14,8 +14,6 @@
 
 namespace spall {
 
-class Registry;
-
 class VtkRecorder : public Engine {
 public:
   explicit VtkRecorder(Params& p);
@@ -41,7 +39,5 @@ private:
   struct Impl;                 // snapshot, task group, .pvd entries (keeps TBB/VTK out of here)
   std::unique_ptr<Impl> impl_;
 };
-
-void registerVtkRecorder(Registry& r);
 
 } // namespace spall

@@ -1,5 +1,6 @@
 #include "scenes/CommandLine.hpp"
 #include "core/Error.hpp"
+#include "core/Json.hpp"
 #include "core/Registry.hpp"
 #include <boost/program_options.hpp>
 #include <iostream>
@@ -9,22 +10,75 @@ namespace spall {
 namespace po = boost::program_options;
 
 namespace {
-void listEngines(const RunOptions& opt) {
+struct EngineDoc {
+  std::string name, summary, stage;
+  bool required = false; // construction with defaults failed: has required parameters
+  std::vector<Config::Doc> params;
+};
+
+// Documents every engine by constructing it with defaults: the parameter records are what the
+// engine's getters were told (default, type, range, choices, unit), so nothing is restated here.
+std::vector<EngineDoc> documentEngines(const RunOptions& opt) {
   Registry& r = Registry::global();
   for (const auto& p : opt.plugins) r.loadPlugin(p);
+  std::vector<EngineDoc> out;
   for (const auto& name : r.names()) {
-    std::cout << name << " - " << r.summary(name) << "\n";
-    Config c; // document the parameters by constructing the engine with defaults
+    EngineDoc d{name, r.summary(name), "", false, {}};
+    Config c;
     Params p(c, name);
     try {
-      r.create(name, p);
+      d.stage = stageName(r.create(name, p)->stage());
     } catch (const ConfigError&) {
-      std::cout << "    (has required parameters)\n";
+      d.required = true;
     }
-    for (const auto& d : c.docs())
-      std::cout << "    " << d.key.substr(name.size() + 1) << " = " << d.def << "    ; " << d.doc
-                << "\n";
+    for (auto doc : c.docs()) {
+      doc.key = doc.key.substr(name.size() + 1);
+      d.params.push_back(std::move(doc));
+    }
+    out.push_back(std::move(d));
   }
+  return out;
+}
+
+void listEngines(const RunOptions& opt) {
+  for (const auto& e : documentEngines(opt)) {
+    std::cout << e.name << " - " << e.summary << (e.stage.empty() ? "" : " [" + e.stage + "]")
+              << "\n";
+    if (e.required) std::cout << "    (has required parameters)\n";
+    for (const auto& d : e.params) {
+      std::string facts = d.type;
+      if (!d.unit.empty()) facts += ", " + d.unit;
+      if (!d.range.empty()) facts += ", " + d.range;
+      for (std::size_t k = 0; k < d.choices.size(); ++k)
+        facts += (k ? "|" : ", one of ") + d.choices[k];
+      std::cout << "    " << d.key << " = " << (d.required ? "(required)" : d.def) << "    ; "
+                << d.doc << " (" << facts << ")\n";
+    }
+  }
+}
+
+void listEnginesJson(const RunOptions& opt) {
+  std::vector<std::string> engines;
+  for (const auto& e : documentEngines(opt)) {
+    std::vector<std::string> params;
+    for (const auto& d : e.params) {
+      std::vector<std::string> choices;
+      for (const auto& c : d.choices) choices.push_back(json::quote(c));
+      params.push_back(json::object({{"key", json::quote(d.key)},
+                                     {"default", d.required ? "null" : json::quote(d.def)},
+                                     {"required", d.required ? "true" : "false"},
+                                     {"type", json::quote(d.type)},
+                                     {"unit", json::quote(d.unit)},
+                                     {"range", json::quote(d.range)},
+                                     {"choices", json::array(choices)},
+                                     {"doc", json::quote(d.doc)}}));
+    }
+    engines.push_back(json::object({{"name", json::quote(e.name)},
+                                    {"summary", json::quote(e.summary)},
+                                    {"stage", e.stage.empty() ? "null" : json::quote(e.stage)},
+                                    {"parameters", json::array(params)}}));
+  }
+  std::cout << json::array(engines) << "\n";
 }
 } // namespace
 
@@ -38,7 +92,8 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
                                                  "worker threads (0: all cores)")(
       "plugin,p", po::value<std::vector<std::string>>()->composing(),
       "load an engine plugin library")("list-engines", "list engines and their parameters")(
-      "no-progress", "no progress line")(
+      "json", "with --list-engines: as JSON (name, summary, stage, parameters with key, default, "
+              "type, unit, range, choices, doc)")("no-progress", "no progress line")(
       "overwrite", "replace a finished run in run.output (its files are removed first)");
   if (presets)
     desc.add_options()("preset", po::value<std::string>()->default_value("default"),
@@ -67,8 +122,10 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
     cl.stop = true;
     return cl;
   }
+  if (vm.count("json") && !vm.count("list-engines"))
+    throw ConfigError("--json goes with --list-engines");
   if (vm.count("list-engines")) {
-    listEngines(cl.options);
+    vm.count("json") ? listEnginesJson(cl.options) : listEngines(cl.options);
     cl.stop = true;
     return cl;
   }
@@ -86,12 +143,9 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
     cl.config.merge(Config::fromString(it->second, "preset " + name));
     cl.config.setValue("run.preset", name, "--preset");
   }
-  if (haveFile) {
-    const auto files = vm["scene"].as<std::vector<std::string>>();
-    if (files.size() > 1)
-      throw ConfigError("give one scene file, got " + std::to_string(files.size()));
-    cl.config.merge(Config::fromFile(files[0]));
-  }
+  if (haveFile) // later files override earlier ones key by key (a scene, then a preset)
+    for (const auto& f : vm["scene"].as<std::vector<std::string>>())
+      cl.config.merge(Config::fromFile(f));
   if (vm.count("set"))
     for (const auto& a : vm["set"].as<std::vector<std::string>>()) cl.config.set(a);
   return cl;
@@ -107,6 +161,22 @@ CommandLine parseCommandLine(int argc, char** argv, const std::string& usage,
                              const std::string& base,
                              const std::map<std::string, std::string>& presets) {
   return parse(argc, argv, usage, base, Defaults::Underlay, &presets);
+}
+
+int runScene(const char* exe, int argc, char** argv, const std::string& usage,
+             const std::string& base, const std::map<std::string, std::string>* presets,
+             const std::function<void(Config&)>& adapt) {
+  return guardedMain(exe, [&] {
+    auto cl = presets ? parseCommandLine(argc, argv, usage, base, *presets)
+                      : parseCommandLine(argc, argv, usage, base, Defaults::WhenNoFile);
+    if (cl.stop) return 0;
+    if (adapt) adapt(cl.config);
+    Runner runner(cl.config, cl.options);
+    runner.execute();
+    runner.writeSummary();
+    runner.printReport(exe);
+    return 0;
+  });
 }
 
 int guardedMain(const char* exe, const std::function<int()>& body) {

@@ -1,8 +1,9 @@
 #pragma once
 // Command line shared by the scene executables:
-//   <exe> [scene.ini] [--set section.key=value]... [--threads N] [--plugin lib.so]...
-//         [--preset NAME] [--list-engines] [--help]
-// The configuration is the executable's embedded default, then the scene file, then --set.
+//   <exe> [scene.ini]... [--set section.key=value]... [--threads N] [--plugin lib.so]...
+//         [--preset NAME] [--list-engines [--json]] [--help]
+// The configuration is the executable's embedded default, then the scene files in order, then
+// --set.
 #include "core/Config.hpp"
 #include "core/Runner.hpp"
 #include <functional>
@@ -32,6 +33,13 @@ CommandLine parseCommandLine(int argc, char** argv, const std::string& usage,
 CommandLine parseCommandLine(int argc, char** argv, const std::string& usage,
                              const std::string& base,
                              const std::map<std::string, std::string>& presets);
+
+// The whole of a scene executable: parses the command line (with `presets` layered over `base`,
+// or without presets `base` as the scene when no file is given), lets `adapt` adjust the
+// configuration, runs it (core/Runner), writes summary.json and prints the report.
+int runScene(const char* exe, int argc, char** argv, const std::string& usage,
+             const std::string& base, const std::map<std::string, std::string>* presets,
+             const std::function<void(Config&)>& adapt = {});
 
 // Runs body() and turns errors into one line on stderr and exit code 1 (2 for internal errors).
 int guardedMain(const char* exe, const std::function<int()>& body);

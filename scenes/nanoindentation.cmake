@@ -1,5 +1,5 @@
-# spall-nanoindent (MODEL.md §9-10): the nanoindentation scene with its presets and the
-# Oliver-Pharr analysis. include() this from scenes/CMakeLists.txt after spall_cli exists.
+# spall-nanoindent (MODEL.md §9-10): the nanoindentation scene with its presets.
+# include() this from scenes/CMakeLists.txt after spall_cli exists.
 set(_ni ${CMAKE_CURRENT_LIST_DIR})
 set(_emb ${CMAKE_CURRENT_BINARY_DIR}/embedded)
 spall_embed_text(${_emb}/NanoindentationBase.hpp kNanoindentationBase ${_ni}/nanoindentation.ini)
@@ -14,5 +14,5 @@ spall_embed_text(${_emb}/NanoindentationThesisFullProcedure.hpp kNanoindentation
 spall_embed_text(${_emb}/NanoindentationSmoke.hpp kNanoindentationSmoke
                  ${_ni}/presets/nanoindentation_smoke.ini)
 add_executable(spall-nanoindent ${_ni}/nanoindentation.cpp)
-target_link_libraries(spall-nanoindent PRIVATE spall_cli spall_analysis)
+target_link_libraries(spall-nanoindent PRIVATE spall_cli)
 install(TARGETS spall-nanoindent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

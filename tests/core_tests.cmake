@@ -26,3 +26,8 @@ add_test(NAME run_directory
                  $<TARGET_FILE:spall-nanoindent> $<TARGET_FILE:spall-analyze>
                  ${CMAKE_CURRENT_BINARY_DIR}/run_directory)
 set_tests_properties(run_directory PROPERTIES TIMEOUT 600)
+
+# Registration: the core's objects without any engine, plus one engine defined in the test.
+add_executable(test_registration ${CMAKE_CURRENT_LIST_DIR}/test_registration.cpp)
+target_link_libraries(test_registration PRIVATE spall_core Catch2::Catch2WithMain)
+catch_discover_tests(test_registration)

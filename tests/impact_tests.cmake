@@ -1,5 +1,5 @@
 # Impact engines and the impact scene (MODEL.md §7-8). include() this after find_package(Catch2 2)
-# and include(Catch), in a project with the spall target and scenes/impact.cmake.
+# and include(Catch), in a project with the spall target and scenes/impact.cmake (spall-impact).
 add_executable(test_impact ${CMAKE_CURRENT_LIST_DIR}/test_impact.cpp)
 target_link_libraries(test_impact PRIVATE spall Catch2::Catch2WithMain)
 catch_discover_tests(test_impact)
@@ -11,3 +11,7 @@ add_test(NAME impact_smoke
 set_tests_properties(impact_smoke PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION
   "max contact force [0-9.e+-]+ mN.*crater depth [-0-9.e+]+ nm.*outcome (rebound|residual|perforated).*broken bonds [0-9]+.*fragments [0-9]+.*results in")
+
+# spall-run on the scene file and the smoke preset gives spall-impact's smoke results bit for bit.
+spall_scene_file_test(impact_scene_file impact impact_smoke crater_depth_m penetration_max_m final_velocity_m_s
+                      steps)

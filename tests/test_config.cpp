@@ -2,6 +2,7 @@
 #include "TestScene.hpp"
 #include "core/Config.hpp"
 #include "core/Error.hpp"
+#include "core/Registry.hpp"
 #include "engines/Integrator.hpp"
 #include <catch2/catch.hpp>
 #include <fstream>
@@ -65,6 +66,16 @@ TEST_CASE("a missing file is an error") {
 TEST_CASE("an unknown engine is an error listing the known ones") {
   CHECK_THAT(errorOf("[sphere.a]\nradius = 1e-7\n[engines]\nlist = warp_drive rk4\n"),
              Contains("unknown engine 'warp_drive'") && Contains("bond_force"));
+}
+
+TEST_CASE("every built-in engine of libspall is registered by its own line") {
+  // A registration lost at link time (an object left out of the library) fails here.
+  CHECK(Registry::builtins().names() ==
+        std::vector<std::string>{"bond_force", "boundary_conditions", "collider", "energy_tracker",
+                                 "hertz_law", "impact_recorder", "indenter_controller",
+                                 "indenter_load", "local_damper", "oliver_pharr", "rk4",
+                                 "rupture_log", "spall_detector", "velocity_verlet",
+                                 "vtk_recorder"});
 }
 
 TEST_CASE("a time step above the critical estimate is refused with the estimate") {

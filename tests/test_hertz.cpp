@@ -47,8 +47,9 @@ list = collider hertz_law rk4
 dt = %.17g
 )",
                 E, nu, rho, R, v / 2, R, 2 * R + 0.5 * v * dt, -v / 2, dt);
-  auto s = test::sceneFromIni(ini);
-  const auto* hertz = s->find<HertzLaw>();
+  auto s = test::sceneFromIni(ini, false);
+  s->requestContactForces();
+  s->setup();
   const Bodies& b = s->bodies;
   auto overlap = [&] { return 2 * R - (b.x[1] - b.x[0]).norm(); };
   double tStart = -1, tEnd = -1, peak = 0, prev = overlap();
@@ -56,7 +57,7 @@ dt = %.17g
     const double t0 = s->time;
     s->step();
     const double now = overlap();
-    peak = std::max(peak, hertz->contactForceOn(*s, 1).norm());
+    peak = std::max(peak, s->contactForceOn(1).norm());
     // Contact start and end by linear interpolation of the overlap between steps.
     if (prev <= 0 && now > 0) tStart = t0 + dt * (-prev) / (now - prev);
     if (prev > 0 && now <= 0) tEnd = t0 + dt * prev / (prev - now);
@@ -95,7 +96,10 @@ radius = 2e-6
 position = -10e-6 0 0
 [engines]
 list = collider hertz_law rk4
-)");
+)",
+                              false);
+  s->requestContactForces();
+  s->setup();
   auto* hertz = s->find<HertzLaw>();
   auto* collider = s->find<Collider>();
   Bodies& b = s->bodies;
@@ -119,7 +123,8 @@ list = collider hertz_law rk4
   REQUIRE(s->contacts.size() == 1);
   const Vec3 fac = forceOnA();
   CHECK(fac.x() == Approx(closedForm(1e-6, 2e-6, 200e9, 0.25, 200e9, 0.25, 2e-8)));
-  CHECK(fac.x() == Approx(hertz->contactForceOn(*s, 0).x()).epsilon(1e-12));
+  hertz->step(*s); // the commit fills the scene's committed pair forces
+  CHECK(fac.x() == Approx(s->contactForceOn(0).x()).epsilon(1e-12));
 }
 
 namespace {

@@ -180,26 +180,25 @@ struct Balance {
 };
 
 // Steps through the whole contact, integrating the committed-state contact force
-// (HertzLaw::contactForceOn, what impact.csv records) with the trapezoid rule.
+// (Scene::contactForceOn, what impact.csv records) with the trapezoid rule.
 Balance balance(const std::string& integrator) {
   auto s = test::sceneFromIni(impactScene(integrator), false);
   s->outputDir =
       test::freshDir("impact_" + integrator).string(); // impact.csv; own dir for ctest -j
   s->setup();
-  const auto* hertz = s->find<HertzLaw>();
   const auto* rec = s->find<ImpactRecorder>();
   const Index p = rec->projectile();
   const double m = s->bodies.m[p], h = s->dt;
   const Vec3 v0 = s->bodies.v[p];
   Balance out;
-  Vec3 fPrev = hertz->contactForceOn(*s, p), fPrev2 = fPrev;
+  Vec3 fPrev = s->contactForceOn(p), fPrev2 = fPrev;
   out.impulse.setZero();
   out.maxForce = fPrev.norm();
   bool touched = false;
   int steps = 0;
   for (; steps < 20000; ++steps) {
     s->step();
-    const Vec3 f = hertz->contactForceOn(*s, p);
+    const Vec3 f = s->contactForceOn(p);
     out.impulse += 0.5 * h * (fPrev + f);
     // Trapezoid error on one step: h^3/12 |F''|, with F'' from second differences.
     if (steps > 0) out.trapezoidError += h / 12 * (f - 2 * fPrev + fPrev2).norm();

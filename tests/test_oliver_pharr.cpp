@@ -1,6 +1,6 @@
 // Oliver-Pharr analysis (MODEL.md section 10) against the Hertz elastic solution, plus the
 // refusals and the CSV reader.
-#include "OliverPharr.hpp"
+#include "analysis/OliverPharr.hpp"
 
 #include <catch2/catch.hpp>
 

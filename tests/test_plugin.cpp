@@ -14,8 +14,7 @@ namespace {
 
 // A registry with the built-ins and the gravity plugin (each test builds its own).
 spall::Registry withGravity() {
-  spall::Registry r;
-  spall::registerBuiltinEngines(r);
+  spall::Registry r = spall::Registry::builtins();
   r.loadPlugin(SPALL_GRAVITY_PLUGIN);
   return r;
 }
@@ -62,8 +61,7 @@ spall::BodySpec body(spall::BodyGroup g, const spall::Vec3& x,
 } // namespace
 
 TEST_CASE("loading the gravity plugin registers the engine", "[plugin]") {
-  spall::Registry r;
-  spall::registerBuiltinEngines(r);
+  spall::Registry r = spall::Registry::builtins();
   CHECK_FALSE(r.has("gravity"));
   r.loadPlugin(SPALL_GRAVITY_PLUGIN);
   CHECK(r.has("gravity"));
@@ -148,8 +146,7 @@ TEST_CASE("gravity: external work is independent of the thread count", "[plugin]
 }
 
 TEST_CASE("an unknown engine name is a ConfigError", "[plugin][errors]") {
-  spall::Registry r;
-  spall::registerBuiltinEngines(r);
+  spall::Registry r = spall::Registry::builtins();
   spall::Config c;
   spall::Params p(c, "gravity");
   const auto msg = configErrorOf([&] { r.create("gravity", p); }); // plugin not loaded

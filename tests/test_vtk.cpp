@@ -221,8 +221,7 @@ TEST_CASE("VtkRecorder configuration and registration") {
   Params p3(c3, "vtk_recorder");
   CHECK_THROWS_AS(VtkRecorder(p3), ConfigError);
 
-  Registry r;
-  registerVtkRecorder(r);
+  const Registry& r = Registry::builtins();
   Config c4;
   Params p4(c4, "vtk_recorder");
   REQUIRE(r.has("vtk_recorder"));

@@ -1,7 +1,3 @@
-# Oliver-Pharr analysis of P-h curves (MODEL.md section 10): library and the spall-analyze tool.
-add_library(spall_analysis STATIC OliverPharr.cpp)
-target_include_directories(spall_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_features(spall_analysis PUBLIC cxx_std_20)
-
+# spall-analyze: the Oliver-Pharr analysis (analysis/) of a ph.csv file.
 add_executable(spall-analyze spall_analyze.cpp)
-target_link_libraries(spall-analyze PRIVATE spall_analysis)
+target_link_libraries(spall-analyze PRIVATE spall)

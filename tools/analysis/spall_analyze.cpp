@@ -1,5 +1,5 @@
 // spall-analyze: Oliver-Pharr analysis of a run's ph.csv (MODEL.md section 10).
-#include "OliverPharr.hpp"
+#include "analysis/OliverPharr.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "OliverPharr.hpp"
+#include "analysis/OliverPharr.hpp"
 
 #include <charconv>
 #include <cmath>
