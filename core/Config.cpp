@@ -111,15 +111,13 @@ std::string Config::value(const std::string& key) const {
 }
 
 void Config::renameSection(const std::string& from, const std::string& to) {
-  if (!hasSection(from)) return;
-  if (hasSection(to))
-    throw ConfigError("[" + from + "] is the old name of [" + to + "]: give only [" + to + "]");
   const std::string prefix = from + ".";
   for (auto it = entries_.lower_bound(prefix);
        it != entries_.end() && it->first.rfind(prefix, 0) == 0;) {
+    const std::string key = it->first.substr(prefix.size());
     Entry e = it->second;
-    e.origin += " ([" + from + "], now [" + to + "])";
-    entries_[to + "." + it->first.substr(prefix.size())] = e;
+    e.origin += " (" + it->first + ", now " + to + "." + key + ")";
+    entries_[to + "." + key] = e; // the old name's value wins: a --set of the old key works
     it = entries_.erase(it);
   }
 }

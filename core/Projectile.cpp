@@ -20,12 +20,15 @@ Projectile readProjectile(Config& c, const Scene& s, const LatticeSpec& box) {
                                   "thickness / 2) of the [lattice] box (thesis 4.1.2)");
   const double gap = p.real("gap", 1e-9, Range::nonNegative(),
                             "clearance between projectile and surface at the start [m]");
-  const auto material =
-      p.integer("material", 1, Range::nonNegative(), "material id of the projectile");
+  const auto material = p.integer("material", 1, Range::closed(0, double(s.materials.size()) - 1),
+                                  "material id of the projectile");
 
   // MODEL §8, thesis 4.1.2: box side >= 3 projectile diameters, thickness 2-3 diameters.
   const double side = std::min(box.size.x(), box.size.y()), thick = box.size.z();
   const double radius = given.value_or(std::min(side / 3, thick / 2) / 2);
+  if (radius > side)
+    p.fail("radius", "radius " + json::number(radius) +
+                         " m is larger than the [lattice] box (side " + json::number(side) + " m)");
   const double sideRatio = side / (2 * radius), thickRatio = thick / (2 * radius);
   const bool boxRule =
       sideRatio >= 3 * (1 - 1e-9) && thickRatio >= 2 * (1 - 1e-9) && thickRatio <= 3 * (1 + 1e-9);

@@ -163,6 +163,11 @@ BuildReport buildScene(Config& c, Scene& s, std::uint64_t seed, const Registry& 
       throw ConfigError("[projectile] needs a [lattice] sample (the box sets the projectile's "
                         "radius and aim)");
     projectile = readProjectile(c, s, *lattice);
+    for (const SphereSpec& sp : spheres)
+      if (sp.body.group == BodyGroup::Projectile || sp.name == "projectile")
+        c.fail("sphere." + sp.name + ".radius",
+               "a second projectile: the projectile is derived from [projectile] (old name "
+               "[impact]); set its speed, angle, radius, gap or material there");
   }
   if (!lattice && !csv && spheres.empty())
     throw ConfigError("the scene has no bodies: add [lattice], [particles_csv] or [sphere.NAME]");

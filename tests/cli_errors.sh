@@ -101,7 +101,7 @@ R "material section name" "[material.x]" material_name.ini
 R "material id out of range" "lattice.material" good.ini --set lattice.material=3
 # Scene-file syntax.
 R "missing scene file" "does_not_exist.ini" does_not_exist.ini
-R "two scene files" "give one scene file" good.ini good.ini
+R "two scene files, the second missing" "cannot read scene file" good.ini does_not_exist.ini
 R "duplicate section" "duplicate section [lattice]" dup_section.ini
 R "duplicate key" "duplicate key 'lattice.radius'" dup_key.ini
 R "malformed header" "malformed section header" header.ini
@@ -154,10 +154,10 @@ R "csv missing" "cannot read particle file" p_missing.ini
 # Scene executables.
 I "negative speed" "impact.speed" --set impact.speed=-1
 I "zero angle" "impact.angle" --set impact.angle=0
-I "projectile larger than the box" "sphere.projectile.radius" --set impact.radius=1e-3
-I "projectile given directly" "derived from [impact]" --set sphere.projectile.radius=1e-7
+I "projectile larger than the box" "impact.radius" --set impact.radius=1e-3
+I "projectile given directly" "derived from [projectile]" --set sphere.projectile.radius=1e-7
 try "spall-impact: unknown preset" "unknown preset 'nope'" "$impact" --preset nope --no-progress
-I "projectile material undefined" "sphere.projectile.material" --set impact.material=9
+I "projectile material undefined" "impact.material" --set impact.material=9
 N "fit fraction" "analysis.fit_fraction" --set analysis.fit_fraction=2
 N "area choice" "analysis.area" --set analysis.area=round
 N "zero indenter direction" "sphere.indenter.direction" --set "sphere.indenter.direction=0 0 0"
