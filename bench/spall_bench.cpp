@@ -14,7 +14,8 @@
 // (spall::ThreadLimit, created inside the benchmark function).
 //
 // Benchmarks (run them all with tools/bench.sh, which prints a table and the ratios):
-//   BM_Memory        resident memory of the 49^3 scene with the RK4 engine list (runs first)
+//   BM_Memory        resident memory of the 49^3 (or 106^3 = 1M-particle) scene with the RK4
+//                    engine list; tools/bench.sh runs each size in its own process (peak RSS)
 //   BM_BondForce     BondForce::addForces, one evaluation
 //   BM_HertzLaw      HertzLaw::addForces, one evaluation
 //   BM_Rk4Step       Scene::step: collider, bond_force, hertz_law, local_damper, rk4
@@ -27,6 +28,8 @@
 //                    overlaps (its candidate pairs are still evaluated).
 // BM_Rk4Step restores its state before each iteration too, so the two RK4 cases are measured the
 // same way. Each size/thread case runs 3 repetitions (aggregates: mean, median, stddev, cv, min).
+// The 106^3 block (about 1M particles) runs the Verlet and RK4 steps once more, 1 repetition, as
+// the scaling row (tools/bench.sh filters it out with SPALL_BENCH_NO_MILLION=1).
 #include "core/Config.hpp"
 #include "core/Microstructure.hpp"
 #include "core/Parallel.hpp"
@@ -370,12 +373,19 @@ void sizesAndThreads(benchmark::internal::Benchmark* b) {
       "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
 }
 
+// The scaling row: about 1M particles, one repetition (a step takes about a second).
+void million(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"sites", "threads"})->Args({106, 1})->Args({106, 2});
+  b->UseManualTime()->Repetitions(1)->Iterations(3);
+}
+
 } // namespace
 
 // Registration order is run order: memory first, in a fresh process (no cached scenes yet).
 BENCHMARK(BM_Memory)
     ->ArgName("sites")
     ->Arg(49)
+    ->Arg(106)
     ->Iterations(1)
     ->Repetitions(1)
     ->UseManualTime()
@@ -385,5 +395,7 @@ BENCHMARK(BM_HertzLaw)->Apply(sizesAndThreads)->Unit(benchmark::kMicrosecond)->M
 BENCHMARK(BM_Rk4Step)->Apply(sizesAndThreads)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 BENCHMARK(BM_VerletStep)->Apply(sizesAndThreads)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 BENCHMARK(BM_Rk4StepBreak)->Apply(sizesAndThreads)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+BENCHMARK(BM_VerletStep)->Apply(million)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Rk4Step)->Apply(million)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
