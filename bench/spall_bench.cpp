@@ -292,8 +292,8 @@ struct Footprint {
   double bodyEngines =
       0; // per-body engine arrays: Collider xAtBuild_, Rk4 xt_ vt_ dx_ dv_ f_, CSR starts
   double bonds = 0;      // Bonds arrays
-  double bondEngine = 0; // BondForce lawOf_, bondForce_, byBody_.entry
-  double contacts = 0;   // Contacts pairs and gather entries, HertzLaw pairForce_
+  double bondEngine = 0; // BondForce lawOf_, coef_, byBody_.entry
+  double contacts = 0;   // Contacts pairs and gather entries, HertzLaw reach_ law_ coef_
   double total() const { return bodies + bodyEngines + bonds + bondEngine + contacts; }
 };
 
@@ -308,8 +308,8 @@ Footprint footprint(const Scene& s) {
               bytes(b.material) + bytes(b.blocked) + bytes(b.group) + bytes(b.id);
   fp.bodyEngines = n * v3 + 5 * n * v3 + bytes(c.byBody.start) + (n + 1) * u32;
   fp.bonds = bytes(bo.i) + bytes(bo.j) + bytes(bo.b0) + bytes(bo.intact) + bytes(bo.breakStep);
-  fp.bondEngine = nb * (u32 + v3 + 2 * u32);
-  fp.contacts = bytes(c.i) + bytes(c.j) + bytes(c.byBody.entry) + nc * v3;
+  fp.bondEngine = nb * (u32 + sizeof(double) + 2 * u32);
+  fp.contacts = bytes(c.i) + bytes(c.j) + bytes(c.byBody.entry) + 3 * nc * sizeof(double);
   return fp;
 }
 

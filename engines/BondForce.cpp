@@ -6,6 +6,8 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tuple>
 
 namespace spall {
@@ -101,7 +103,7 @@ void BondForce::setup(Scene& s) {
     if (fresh) laws_.push_back(weaker);
     lawOf_[k] = it->second;
   }
-  bondForce_.assign(b.size(), Vec3::Zero());
+  coef_.assign(b.size(), 0.0);
   byBody_.build(bd.size(), b.i, b.j);
   broken_ = b.countBroken();
   fractureEnergy_ = 0;
@@ -109,32 +111,46 @@ void BondForce::setup(Scene& s) {
     if (!b.intact[k]) fractureEnergy_ += law(k).ruptureEnergy();
 }
 
+namespace {
+// coef[k] = intact F(u) / |d| for the bonds [begin, end): the force on i is coef[k] (x_j - x_i),
+// on j its opposite. A free function over restrict pointers with int offsets into the flat
+// positions, kept out of line: g++ 12 vectorises it (gathers), which it did not for the same body
+// inside a lambda over Vec3 arrays, nor once inlined into the TBB body (the restricts are lost).
+[[gnu::noinline]] void bondCoefficients(std::size_t begin, std::size_t end,
+                                        const double* __restrict x, const Index* __restrict bi,
+                                        const Index* __restrict bj, const double* __restrict b0,
+                                        const std::uint8_t* __restrict intact,
+                                        const std::uint32_t* __restrict lawOf,
+                                        const BondLaw* __restrict laws, double* __restrict coef) {
+  for (std::size_t k = begin; k < end; ++k) {
+    const Index i = 3 * bi[k], j = 3 * bj[k];
+    const double dx = x[j] - x[i], dy = x[j + 1] - x[i + 1], dz = x[j + 2] - x[i + 2];
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    // eq. 4.7: u = |xj - xi| - b0; a broken bond: 0 x F (branch-free, exact)
+    coef[k] = intact[k] * laws[lawOf[k]].force(len - b0[k]) / len;
+  }
+}
+} // namespace
+
 void BondForce::addForces(const Scene& s, const State& st, Vec3* f) {
-  // Raw pointers: the compiler cannot prove that stores to bondForce_ leave the arrays alone.
   const Index *bi = s.bonds.i.data(), *bj = s.bonds.j.data();
-  const double* b0 = s.bonds.b0.data();
-  const std::uint8_t* intact = s.bonds.intact.data();
-  const std::uint32_t* lawOf = lawOf_.data();
-  const BondLaw* laws = laws_.data();
-  const Vec3* x = st.x;
-  Vec3* out = bondForce_.data();
-  parallelFor(
-      s.bonds.size(),
-      [=](std::size_t k) {
-        const Vec3 d = x[bj[k]] - x[bi[k]];
-        const double len = d.norm();
-        const double fm = laws[lawOf[k]].force(len - b0[k]); // eq. 4.7: u = |xj - xi| - b0
-        out[k] = (intact[k] * fm / len) * d; // a broken bond: 0 x F (branch-free, exact)
-      },
-      4096);
-  // Fixed-order gather per body: independent of the thread count.
+  const double* x = st.x->data();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.bonds.size(), 4096), [&](const auto& r) {
+    bondCoefficients(r.begin(), r.end(), x, bi, bj, s.bonds.b0.data(), s.bonds.intact.data(),
+                     lawOf_.data(), laws_.data(), coef_.data());
+  });
+  // Fixed-order gather per body: independent of the thread count. The force on body n from bond
+  // k is coef[k] (x_other - x_n) whichever end n is (bi ^ bj ^ n is the other end).
+  const double* coef = coef_.data();
   parallelFor(
       s.bodies.size(),
       [&](std::size_t n) {
+        const Vec3 xn = st.x[n];
         Vec3 sum = Vec3::Zero();
         for (auto e = byBody_.start[n]; e < byBody_.start[n + 1]; ++e) {
-          const auto ent = byBody_.entry[e];
-          sum += Csr::sign(ent) * bondForce_[Csr::interaction(ent)];
+          const auto k = Csr::interaction(byBody_.entry[e]);
+          const auto other = bi[k] ^ bj[k] ^ static_cast<Index>(n);
+          sum += coef[k] * (st.x[other] - xn);
         }
         f[n] += sum;
       },

@@ -79,7 +79,7 @@ private:
   BondReading reading_;
   std::vector<BondLaw> laws_;        // distinct laws
   std::vector<std::uint32_t> lawOf_; // per bond
-  std::vector<Vec3> bondForce_;      // force on i of each bond at the last evaluation
+  std::vector<double> coef_;         // F / |d| of each bond at the last evaluation
   Csr byBody_;
   std::size_t broken_ = 0;
   double fractureEnergy_ = 0;

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace spall {
 
@@ -47,41 +49,68 @@ HertzLaw::PairLaw HertzLaw::pairLaw(const Scene& s, std::size_t p) const {
 }
 
 namespace {
-// Force on i of a pair with centre offset d = x_j - x_i. The overlap is clamped, not branched:
-// in a lattice about half the candidate pairs overlap, at random.
-inline Vec3 hertzForce(const Vec3& d, double reach, double coef) {
-  const double dist = d.norm(), overlap = std::max(reach - dist, 0.0);
-  return (-coef * overlap * std::sqrt(overlap) / dist) * d;
+// Force on i of a pair at centre distance dist, over (x_j - x_i). The overlap is clamped, not
+// branched: in a lattice about half the candidate pairs overlap, at random.
+inline double hertzCoefficient(double dist, double reach, double law) {
+  const double overlap = std::max(reach - dist, 0.0);
+  return -law * overlap * std::sqrt(overlap) / dist;
 }
 } // namespace
 
 Vec3 HertzLaw::pairForce(const Scene& s, const Vec3* x, std::size_t p) const {
-  const auto [reach, coef] = pairLaw(s, p);
-  return hertzForce(x[s.contacts.j[p]] - x[s.contacts.i[p]], reach, coef);
+  const auto [reach, law] = pairLaw(s, p);
+  const Vec3 d = x[s.contacts.j[p]] - x[s.contacts.i[p]];
+  return hertzCoefficient(d.norm(), reach, law) * d;
 }
+
+namespace {
+// coef[p] = -4/3 E* sqrt(R*) d^(3/2) / |x_j - x_i| for the pairs [begin, end): the force on i is
+// coef[p] (x_j - x_i), on j its opposite. A free function over restrict pointers, like the bond
+// pass, so that g++ vectorises it (out of line: inlined, the restricts are lost).
+[[gnu::noinline]] void hertzCoefficients(std::size_t begin, std::size_t end,
+                                         const double* __restrict x, const Index* __restrict ci,
+                                         const Index* __restrict cj, const double* __restrict reach,
+                                         const double* __restrict law, double* __restrict coef) {
+  for (std::size_t p = begin; p < end; ++p) {
+    const Index i = 3 * ci[p], j = 3 * cj[p];
+    const double dx = x[j] - x[i], dy = x[j + 1] - x[i + 1], dz = x[j + 2] - x[i + 2];
+    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+    coef[p] = hertzCoefficient(dist, reach[p], law[p]);
+  }
+}
+} // namespace
 
 void HertzLaw::addForces(const Scene& s, const State& st, Vec3* f) {
   const auto& c = s.contacts;
-  if (lawsOfRebuild_ != c.rebuilds || pairLaws_.size() != c.size()) {
-    pairLaws_.resize(c.size());
+  if (lawsOfRebuild_ != c.rebuilds || reach_.size() != c.size()) {
+    reach_.resize(c.size()), law_.resize(c.size());
     parallelFor(
-        c.size(), [&](std::size_t p) { pairLaws_[p] = pairLaw(s, p); }, 4096);
+        c.size(),
+        [&](std::size_t p) {
+          const PairLaw l = pairLaw(s, p);
+          reach_[p] = l.reach, law_[p] = l.coef;
+        },
+        4096);
     lawsOfRebuild_ = c.rebuilds;
   }
-  pairForce_.resize(c.size());
-  parallelFor(
-      c.size(),
-      [&](std::size_t p) {
-        const PairLaw& l = pairLaws_[p];
-        pairForce_[p] = hertzForce(st.x[c.j[p]] - st.x[c.i[p]], l.reach, l.coef);
-      },
-      4096);
+  coef_.resize(c.size());
+  const double* x = st.x->data();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, c.size(), 4096), [&](const auto& r) {
+    hertzCoefficients(r.begin(), r.end(), x, c.i.data(), c.j.data(), reach_.data(), law_.data(),
+                      coef_.data());
+  });
+  // Fixed-order gather per body (thread-count independent); ci ^ cj ^ n is the other body.
+  const Index *ci = c.i.data(), *cj = c.j.data();
+  const double* coef = coef_.data();
   parallelFor(
       s.bodies.size(),
       [&](std::size_t n) {
+        const Vec3 xn = st.x[n];
         Vec3 sum = Vec3::Zero();
-        for (auto e = c.byBody.start[n]; e < c.byBody.start[n + 1]; ++e)
-          sum += Csr::sign(c.byBody.entry[e]) * pairForce_[Csr::interaction(c.byBody.entry[e])];
+        for (auto e = c.byBody.start[n]; e < c.byBody.start[n + 1]; ++e) {
+          const auto p = Csr::interaction(c.byBody.entry[e]);
+          sum += coef[p] * (st.x[ci[p] ^ cj[p] ^ static_cast<Index>(n)] - xn);
+        }
         f[n] += sum;
       },
       1024);

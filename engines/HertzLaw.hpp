@@ -39,9 +39,10 @@ private:
   double stiffnessOverlap_; // overlap / R* assumed for the time-step estimate
   std::size_t nMat_ = 0;
   std::vector<double> eStarTable_;
-  std::vector<Vec3> pairForce_;
-  std::vector<PairLaw> pairLaws_;   // per candidate pair, for the collider rebuild below
-  std::int64_t lawsOfRebuild_ = -1; // Contacts::rebuilds when pairLaws_ was filled
+  // Per candidate pair, for the collider rebuild below: r_i + r_j and 4/3 E* sqrt(R*).
+  std::vector<double> reach_, law_;
+  std::vector<double> coef_;        // force / distance of each pair at the last evaluation
+  std::int64_t lawsOfRebuild_ = -1; // Contacts::rebuilds when reach_ and law_ were filled
   HertzValidity validity_;
 };
 
