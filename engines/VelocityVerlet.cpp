@@ -12,11 +12,12 @@ void VelocityVerlet::setup(Scene& s) {
 void VelocityVerlet::step(Scene& s) {
   Bodies& b = s.bodies;
   const double h = s.dt;
-  b.f = f_;
+  b.f.swap(f_); // the output force; f_ is overwritten by the evaluation below
+  const auto& fn = b.f;
   parallelFor(
       b.size(),
       [&](std::size_t i) {
-        b.v[i] += 0.5 * h * acceleration(f_[i], b.m[i], b.blocked[i]);
+        b.v[i] += 0.5 * h * acceleration(fn[i], b.m[i], b.blocked[i]);
         b.x[i] += h * b.v[i];
       },
       2048);
