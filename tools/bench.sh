@@ -15,7 +15,8 @@
 # skips the 1M-particle block (about 1 min and 1.5 GB), SPALL_BENCH_NO_LAMMPS=1 skips LAMMPS,
 # SPALL_BENCH_LAMMPS_STEPS sets its step count (default 50). SPALL_BENCH_BASE=COMMIT also builds
 # that commit's spall_bench (git archive into the build directory) and runs its 49^3 force and
-# step benchmarks in the same run, for before/after ratios.
+# step benchmarks in the same run, for before/after ratios (SPALL_BENCH_BASE=/path/spall_bench: an
+# executable built already).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out=${1:-$root/bench/results.json}
@@ -26,8 +27,11 @@ if [ -z "${SPALL_BENCH_REPORT_ONLY:-}" ]; then
   # Configure every time (cheap when nothing changed): new OPTIONAL cmake fragments get picked up.
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF >/dev/null
   cmake --build "$build" -j"$(nproc)" --target spall_bench >/dev/null
-  if [ -n "${SPALL_BENCH_BASE:-}" ]; then
+  if [ -x "${SPALL_BENCH_BASE:-}" ]; then
+    baseExe=$SPALL_BENCH_BASE
+  elif [ -n "${SPALL_BENCH_BASE:-}" ]; then
     base=$build/base-$SPALL_BENCH_BASE
+    baseExe=$base/build/bench/spall_bench
     if [ ! -d "$base/src" ]; then
       mkdir -p "$base/src"
       git -C "$root" archive "$SPALL_BENCH_BASE" | tar -x -C "$base/src"
@@ -61,7 +65,7 @@ if [ -z "${SPALL_BENCH_REPORT_ONLY:-}" ]; then
   fi
   bench main "^BM_(BondForce|HertzLaw|Rk4Step|VerletStep|Rk4StepBreak)/sites:($sizes)/" "$@"
   if [ -n "${SPALL_BENCH_BASE:-}" ]; then
-    exe=$base/build/bench/spall_bench bench base "^BM_(BondForce|HertzLaw|Rk4Step|VerletStep|Rk4StepBreak)/sites:49/"
+    exe=$baseExe bench base "^BM_(BondForce|HertzLaw|Rk4Step|VerletStep|Rk4StepBreak)/sites:49/"
     echo "$SPALL_BENCH_BASE" >"$work/base.commit"
   fi
   # LAMMPS: the 49^3 block (generated once per build directory), 1 and 2 MPI ranks.

@@ -38,9 +38,11 @@ def merge(work, out):
         m = re.search(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", log)
         with open(os.path.join(work, f"lammps{ranks}.rss")) as f:
             rss = int(f.read().split()[-1])
+        alloc = re.search(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| \S+ \| (\S+)", log)
         merged["lammps"][ranks] = {
             "loop_s": float(m.group(1)), "steps": int(m.group(3)), "atoms": int(m.group(4)),
-            "bonds": int(re.search(r"(\d+) bonds", log).group(1)), "peak_rss_kB": rss}
+            "bonds": int(re.search(r"(\d+) bonds", log).group(1)), "peak_rss_kB": rss,
+            "alloc_MB_per_rank": float(alloc.group(1)) if alloc else None}
     with open(out, "w") as f:
         json.dump(merged, f, indent=1)
 
@@ -188,6 +190,10 @@ def report(path, stat):
             s_b = rss["mem49"] * 1024 / m49["particles"]
             print(f"  {'peak RSS per particle, B (process)':<40}{fmt(l_b):>10}{'':>14}{fmt(s_b):>11}"
                   f"{'':>15}  RK4 engine list; spall/LAMMPS = {fmt(ratio(s_b, l_b))}")
+        if L1 and L1.get("alloc_MB_per_rank"):
+            print(f"  LAMMPS's own count (Per MPI rank memory allocation, max): "
+                  f"{L1['alloc_MB_per_rank']:.1f} MB = "
+                  f"{L1['alloc_MB_per_rank'] * 1e6 / L1['atoms']:.0f} B/particle")
         if L1:
             print(f"  LAMMPS block: {L1['atoms']} atoms, {L1['bonds']} bonds, {L1['steps']} steps")
 

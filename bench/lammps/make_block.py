@@ -5,12 +5,14 @@ Same physics and sizes as BM_VerletStep / BM_Rk4StepBreak: YSZ (E 200 GPa, nu 0.
 gamma 1.4 J/m^2, lambda 0.52 nm), R = 58 nm on a primitive cubic lattice a = 2R, 15 % of the
 sites deleted (Python's seeded RNG, not spall's: same statistics, not the same sites),
 26-neighbour bonds of three types (face, edge, corner: b0 = a, sqrt2 a, sqrt3 a), the sine law
-of MODEL §3 as a bond table, random displacements of +-0.05 delta and velocities of +-0.5 m/s.
+of docs/model.md §3 as a bond table per type (spall's default pair_distance reading: L = b0), random
+displacements of +-0.05 delta (face bond) and velocities of +-0.5 m/s.
 
   make_block.py SITES STRETCH OUT_PREFIX     (STRETCH: isotropic u_face / delta, 0 = intact)
 writes OUT_PREFIX.data and OUT_PREFIX.table (units si).
 """
 import math
+import os
 import random
 import sys
 
@@ -18,11 +20,21 @@ sites, stretch, prefix = int(sys.argv[1]), float(sys.argv[2]), sys.argv[3]
 E, nu, rho, gamma, lam = 200e9, 0.25, 6060.0, 1.4, 0.52e-9
 R = 58e-9
 a = 2 * R
-sigma = math.sqrt(gamma * E / (2 * lam))
-delta = math.sqrt(math.pi ** 2 * gamma * lam / (2 * E))
 area = (2 * R) ** 2
-a_sigma = area * sigma
-k0 = a_sigma * math.pi / delta
+
+
+def law(length):
+    """(A sigma*, delta, k0) of docs/model.md §3 with L = length (eqs. 4.11, 4.12; k0 = A sigma* pi / delta)."""
+    sigma = math.sqrt(gamma * E / (2 * length))
+    delta = math.sqrt(math.pi ** 2 * gamma * length / (2 * E))
+    return area * sigma, delta, area * sigma * math.pi / delta
+
+
+# spall's default reading (pair_distance): L = each bond's b0, so face, edge and corner bonds have
+# their own constants; READING=atomic in the environment takes the material's lambda instead.
+atomic = os.environ.get("READING") == "atomic"
+laws = {t: law(lam if atomic else math.sqrt(t) * a) for t in (1, 2, 3)}
+delta = laws[1][1]  # the face bond's: displacements and stretch are in its units
 mass = rho * a ** 3
 density = mass / (4.0 / 3.0 * math.pi * R ** 3)  # LAMMPS sphere: mass = density * volume
 
@@ -76,6 +88,7 @@ with open(prefix + ".data", "w") as f:
 n = 2001
 with open(prefix + ".table", "w") as f:
     for t, b0 in ((1, a), (2, math.sqrt(2) * a), (3, math.sqrt(3) * a)):
+        a_sigma, delta, k0 = laws[t]
         r_lo, r_hi = b0 - 20 * delta, b0 + 3 * delta
         f.write(f"SINE{t}\nN {n}\n\n")
         for k in range(n):
@@ -91,8 +104,7 @@ with open(prefix + ".table", "w") as f:
             f.write(f"{k + 1} {r:.12e} {e:.9e} {F:.9e}\n")
         f.write("\n")
 with open(prefix + ".vars", "w") as f:  # LAMMPS "include" file with the derived numbers
-    f.write(f"variable rmax1 equal {a + delta:.12e}\n")
-    f.write(f"variable rmax2 equal {math.sqrt(2) * a + delta:.12e}\n")
-    f.write(f"variable rmax3 equal {math.sqrt(3) * a + delta:.12e}\n")
-    f.write(f"variable lo1 equal {a - 20 * delta:.12e}\nvariable hi1 equal {a + 3 * delta:.12e}\n")
-print(f"{len(atoms)} atoms, {len(bonds)} bonds, delta {delta:.4e} m, k0 {k0:.4e} N/m")
+    for t in (1, 2, 3):
+        f.write(f"variable rmax{t} equal {math.sqrt(t) * a + laws[t][1]:.12e}\n")
+print(f"{len(atoms)} atoms, {len(bonds)} bonds, face bond delta {laws[1][1]:.4e} m, "
+      f"k0 {laws[1][2]:.4e} N/m ({'atomic' if atomic else 'pair_distance'} reading)")
