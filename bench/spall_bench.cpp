@@ -1,4 +1,4 @@
-// spall_bench: speed and memory figures for the hot engines (DESIGN.md "Data layout and speed").
+// spall_bench: speed and memory figures for the hot engines.
 //
 // Scenes: porous YSZ blocks from spall::buildLattice (15 % porosity, 26-neighbour bonds, R = 58 nm)
 // of 23^3 (~10k particles) and 49^3 (~100k particles) lattice sites. Every particle gets a small

@@ -1,6 +1,7 @@
 #pragma once
-// Cohesive bonds between particles (MODEL.md §3). A broken bond stays in the arrays as inactive
-// with its break step; bonds are never erased, so bond indices are stable for output and logs.
+// Cohesive bonds between particles (docs/model.md §3). A broken bond stays in the arrays as
+// inactive with its break step; bonds are never erased, so bond indices are stable for output and
+// logs.
 #include "core/Types.hpp"
 #include <vector>
 
@@ -17,7 +18,7 @@ struct Bonds {
   std::size_t countBroken() const;
 };
 
-// A committed bond rupture (DESIGN.md: step, time, pair, midpoint, cause).
+// A committed bond rupture (step, time, pair, midpoint, cause; docs/model.md §3).
 struct RuptureEvent {
   std::int64_t step;
   double time;

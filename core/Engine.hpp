@@ -1,5 +1,5 @@
 #pragma once
-// Engine interfaces (DESIGN.md "Two kinds of engine").
+// Engine interfaces (docs/plugins.md, "Two kinds of engine, and stages").
 //
 // A step engine runs once per time step at its stage. A force engine adds forces for a given
 // (possibly trial) state; the integrator evaluates all force engines, in list order within

@@ -1,5 +1,5 @@
 #pragma once
-// Material constants, MODEL.md §1 (thesis Table 4.2).
+// Material constants, docs/model.md §1 (thesis Table 4.2).
 #include <string>
 #include <vector>
 

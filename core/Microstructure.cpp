@@ -19,7 +19,7 @@ LatticeReport latticeGeometry(const LatticeSpec& spec) {
   if (!(spec.porosity >= 0 && spec.porosity < 1))
     throw ConfigError("porosity " + std::to_string(spec.porosity) + " must be in [0, 1)");
   LatticeReport rep;
-  // MODEL §1: a = cbrt(V / N) from a target count, else a = 2R.
+  // docs/model.md §1: a = cbrt(V / N) from a target count, else a = 2R.
   if (spec.count > 0)
     rep.spacing = std::cbrt(spec.size.prod() / static_cast<double>(spec.count));
   else if (spec.radius > 0)
@@ -46,7 +46,7 @@ LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId
   const auto [nx, ny, nz] = rep.cells;
   const double a = rep.spacing;
 
-  // MODEL §2: delete the first round(p N) sites of a seeded permutation (nested in p).
+  // docs/model.md §2: delete the first round(p N) sites of a seeded permutation (nested in p).
   rep.deleted =
       static_cast<std::size_t>(std::llround(spec.porosity * static_cast<double>(rep.sites)));
   std::vector<std::uint8_t> present(rep.sites, 1);
@@ -66,7 +66,7 @@ LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId
   Bodies& b = scene.bodies;
   rep.firstBody = b.size();
   b.reserve(b.size() + rep.particles);
-  const double mass = mat.rho * a * a * a; // MODEL §1: each cell carries its material
+  const double mass = mat.rho * a * a * a; // docs/model.md §1: each cell carries its material
   for (int iz = 0; iz < nz; ++iz)
     for (int iy = 0; iy < ny; ++iy)
       for (int ix = 0; ix < nx; ++ix) {
@@ -82,7 +82,7 @@ LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId
       }
   if (!spec.bonds) return rep;
 
-  // MODEL §3: bond every present pair of the 26 neighbours; walk the 13 forward directions.
+  // docs/model.md §3: bond every present pair of the 26 neighbours; walk the 13 forward directions.
   scene.bonds.i.reserve(scene.bonds.size() + 13 * rep.particles);
   for (int iz = 0; iz < nz; ++iz)
     for (int iy = 0; iy < ny; ++iy)

@@ -1,7 +1,7 @@
 #pragma once
-// Porous bonded microstructures (MODEL.md §1-3, §7; thesis 4.1): particles on a primitive cubic
-// lattice, porosity by nested seeded deletion, 26-neighbour bonds. Boundary layers are fixed by
-// the boundary_conditions engine (engines/BoundaryConditions).
+// Porous bonded microstructures (docs/model.md §1-3, §7; thesis 4.1): particles on a primitive
+// cubic lattice, porosity by nested seeded deletion, 26-neighbour bonds. Boundary layers are fixed
+// by the boundary_conditions engine (engines/BoundaryConditions).
 #include "core/Scene.hpp"
 #include <array>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Placing a tool body (indenter, projectile) on the surface (MODEL.md §8-9).
+// Placing a tool body (indenter, projectile) on the surface (docs/model.md §8-9).
 #include "core/Scene.hpp"
 
 namespace spall {

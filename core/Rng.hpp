@@ -1,5 +1,5 @@
 #pragma once
-// Project-defined random numbers (MODEL.md §2): the same seed gives the same sequence on every
+// Project-defined random numbers (docs/model.md §2): the same seed gives the same sequence on every
 // platform and standard library. Generator: xoshiro256** (Blackman & Vigna), seeded through
 // SplitMix64. Bounded integers: Lemire's multiply-shift with rejection (exactly uniform).
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// The scene: bodies, interactions, materials, clock and the ordered engine list (DESIGN.md).
+// The scene: bodies, interactions, materials, clock and the ordered engine list (docs/plugins.md).
 #include "core/Bodies.hpp"
 #include "core/Bonds.hpp"
 #include "core/Contacts.hpp"

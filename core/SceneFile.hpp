@@ -1,9 +1,8 @@
 #pragma once
 // Builds a scene from a configuration (the scene-file format documented in README.md):
-//   [material.N]      material N (E nu rho gamma lambda); material.0 defaults to YSZ (MODEL §1)
-//   [lattice]         a bonded porous block (core/Microstructure)
-//   [particles_csv]   spheres from a CSV file (core/ParticleCsv)
-//   [sphere.NAME]     single spheres: indenter, projectile, ...
+//   [material.N]      material N (E nu rho gamma lambda); material.0 defaults to YSZ (docs/model.md
+//   §1) [lattice]         a bonded porous block (core/Microstructure) [particles_csv]   spheres
+//   from a CSV file (core/ParticleCsv) [sphere.NAME]     single spheres: indenter, projectile, ...
 //   [engines] list    the ordered engine list; each engine's parameters in its own section
 #include "core/Config.hpp"
 #include "core/Microstructure.hpp"

@@ -75,7 +75,8 @@ const char* bondClass(double b0, double diameter) {
 BondForce::BondForce(Params& p) {
   const auto l = p.choice(
       "lambda", "pair_distance", {"pair_distance", "atomic", "delta_literal"},
-      "reading of the bond constants (MODEL §3): pair_distance = eqs. 4.11-4.12 with each bond's "
+      "reading of the bond constants (docs/model.md §3): pair_distance = eqs. 4.11-4.12 with each "
+      "bond's "
       "own b0 (k0 = A_B E / b0); atomic = with the material's lambda (0.52 nm); delta_literal = "
       "delta = lambda, sigma* = pi gamma / (2 delta) (eq. 4.10; eq. 4.9 does not hold then)");
   reading_ = l == "atomic"          ? BondReading::Atomic

@@ -1,5 +1,5 @@
 #pragma once
-// Cohesive bond law, MODEL.md §3 (thesis 4.1.4, 4.2.2, eqs. 4.7-4.14):
+// Cohesive bond law, docs/model.md §3 (thesis 4.1.4, 4.2.2, eqs. 4.7-4.14):
 //   tension 0 <= u <= delta:  F = A_B sigma* sin(pi u / delta)   (attractive)
 //   u > delta:                F = 0 within a step; the bond breaks for good at the step's end
 //   compression u < 0:        F = k0 u, k0 = A_B sigma* pi / delta (repulsive)
@@ -46,7 +46,8 @@ struct BondLaw {
     const double tension =
         aSigma * sinZeroToPi(3.141592653589793 / delta * std::clamp(u, 0.0, delta));
     const double stretched = u >= 0, holds = u <= delta; // eq. 4.14: past delta, no force
-    return stretched * holds * tension + (1 - stretched) * (k0 * u); // compression (MODEL §3)
+    return stretched * holds * tension +
+           (1 - stretched) * (k0 * u); // compression (docs/model.md §3)
   }
   double energy(double u) const;                                                  // stored energy
   double ruptureEnergy() const { return 2 * aSigma * delta / 3.141592653589793; } // eq. 4.10
@@ -57,7 +58,7 @@ BondLaw makeBondLaw(double area, double E, double gamma, double L);
 // The law for area A_B, surface energy gamma and a given rupture stretch delta (eq. 4.10).
 BondLaw makeBondLawFromDelta(double area, double gamma, double delta);
 
-// How the thesis's constants are read (bond_force.lambda, MODEL.md §3).
+// How the thesis's constants are read (bond_force.lambda, docs/model.md §3).
 enum class BondReading { PairDistance, Atomic, DeltaLiteral };
 // The law of a bond of length b0 and area A_B in material m under reading r.
 BondLaw bondLawFor(BondReading r, double area, const Material& m, double b0);

@@ -1,5 +1,5 @@
 #pragma once
-// Fixes the outer layer of chosen faces of the particle assembly (MODEL.md §7): every particle
+// Fixes the outer layer of chosen faces of the particle assembly (docs/model.md §7): every particle
 // whose centre lies within `depth` of the extreme particle centre along a face's axis gets all
 // degrees of freedom blocked and zero velocity. Runs once at setup.
 #include "core/Config.hpp"

@@ -156,7 +156,7 @@ void HertzLaw::reportEnergy(const Scene& s, EnergyLedger& l) const {
     const double overlap = b.r[i] + b.r[j] - (b.x[j] - b.x[i]).norm();
     if (overlap <= 0) continue;
     const double rStar = b.r[i] * b.r[j] / (b.r[i] + b.r[j]);
-    u += 8.0 / 15.0 * eStar(s, p) * std::sqrt(rStar) * std::pow(overlap, 2.5); // MODEL §4
+    u += 8.0 / 15.0 * eStar(s, p) * std::sqrt(rStar) * std::pow(overlap, 2.5); // docs/model.md §4
   }
   l.potential["contact"] += u;
 }

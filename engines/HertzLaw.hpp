@@ -1,6 +1,6 @@
 #pragma once
-// Frictionless Hertz contact, MODEL.md §4 (thesis 4.2.1, eq. 4.6), for every overlapping pair of
-// the collider's candidate list, bonded or not:
+// Frictionless Hertz contact, docs/model.md §4 (thesis 4.2.1, eq. 4.6), for every overlapping pair
+// of the collider's candidate list, bonded or not:
 //   F = 4/3 E* sqrt(R*) d^(3/2),  d = r_i + r_j - |x_j - x_i| > 0, repulsive along the centre line,
 //   1/E* = (1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j,  1/R* = 1/r_i + 1/r_j.
 // Once per step, at the committed state, its validity monitor (engines/HertzValidity.hpp) tracks

@@ -1,6 +1,6 @@
 #pragma once
-// Validity monitor of the Hertz law, MODEL.md §4 (thesis 4.2.1, conditions 1-2: the contact must
-// be small against the radii). Tracks the overlap d = r_i + r_j - |x_j - x_i| relative to the
+// Validity monitor of the Hertz law, docs/model.md §4 (thesis 4.2.1, conditions 1-2: the contact
+// must be small against the radii). Tracks the overlap d = r_i + r_j - |x_j - x_i| relative to the
 // reduced radius R* = r_i r_j / (r_i + r_j), per contact class, at committed states only (once per
 // step, never inside the integrator's stages), so it costs one pass over the candidate pairs.
 // Past d / R* = 0.1 a result is not a coating property: the run ends with a warning.
@@ -32,7 +32,8 @@ struct OverlapPeak {
 
 class HertzValidity {
 public:
-  static constexpr double kLimit = 0.1; // d / R* beyond which Hertz is not trusted (MODEL §4)
+  static constexpr double kLimit =
+      0.1; // d / R* beyond which Hertz is not trusted (docs/model.md §4)
 
   // The current largest d / R* per class, and the run's peaks, at the scene's committed state.
   void observe(const Scene& s);

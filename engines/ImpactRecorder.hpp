@@ -1,11 +1,11 @@
 #pragma once
-// Impact recorder (MODEL.md §8, thesis 4.1.5, 4.4): follows the single body of group
+// Impact recorder (docs/model.md §8, thesis 4.1.5, 4.4): follows the single body of group
 // "projectile" and writes impact.csv every `interval` steps (time, position, velocity, Hertz
 // contact force on the projectile, penetration, broken bonds, kinetic energy of the particles and
 // of the projectile, and the Hertz validity monitor's current largest overlap / R* of tool and of
-// particle-particle contacts, MODEL §4). Peaks (contact force, penetration) are tracked every step,
-// so they do not depend on the interval. The surface normal is +z: the sample's top face is its
-// zmax face.
+// particle-particle contacts, docs/model.md §4). Peaks (contact force, penetration) are tracked
+// every step, so they do not depend on the interval. The surface normal is +z: the sample's top
+// face is its zmax face.
 //
 // Definitions (also in summary.json):
 //   surface      z_s = highest particle top (z + r) at setup: the initial top surface.

@@ -184,10 +184,10 @@ template <class T> EngineFactory make() {
 } // namespace
 
 void registerIndentationEngines(Registry& r) {
-  r.add("indenter_load", "force-controlled nanoindentation load schedule P(t) (MODEL §9)",
+  r.add("indenter_load", "force-controlled nanoindentation load schedule P(t) (docs/model.md §9)",
         make<IndenterLoad>());
   r.add("indenter_controller",
-        "nanoindentation control (force or depth), ph.csv, contact loss (MODEL §9)",
+        "nanoindentation control (force or depth), ph.csv, contact loss (docs/model.md §9)",
         make<IndenterController>());
 }
 

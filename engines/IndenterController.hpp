@@ -1,5 +1,5 @@
 #pragma once
-// Nanoindentation controller and P-h recorder, MODEL.md §9 (thesis 5.1, 5.3).
+// Nanoindentation controller and P-h recorder, docs/model.md §9 (thesis 5.1, 5.3).
 //
 // mode = force (default): the indenter moves under indenter_load's P(t), the contacts and the
 //   damping; this engine only measures.
@@ -13,11 +13,13 @@
 // along the load direction from the initial contact position, positive into the sample),
 // broken_bonds, kinetic_energy [J], overlap_over_r_star_tool and overlap_over_r_star_particle
 // (the Hertz validity monitor's current largest overlap / R* of tool-particle and of
-// particle-particle contacts, MODEL §4), and lateral_drift [m] when the indenter is free sideways.
+// particle-particle contacts, docs/model.md §4), and lateral_drift [m] when the indenter is free
+// sideways.
 //
-// Once unloading has begun, the indenter can lose contact and fly off (MODEL §9): the depth at
-// that moment is h_f, and the run stops there (after_contact_loss = stop) or the indenter is held
-// in place until the end of the schedule (hold). The run also stops at the end of the schedule.
+// Once unloading has begun, the indenter can lose contact and fly off (docs/model.md §9): the depth
+// at that moment is h_f, and the run stops there (after_contact_loss = stop) or the indenter is
+// held in place until the end of the schedule (hold). The run also stops at the end of the
+// schedule.
 #include "core/Config.hpp"
 #include "core/CsvSeries.hpp"
 #include "core/Engine.hpp"

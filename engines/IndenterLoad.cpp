@@ -33,9 +33,9 @@ double LoadSchedule::load(double t) const {
 // Defaults: 2 mN, inside the thesis's 1-5 mN (Fig. 6.9), and a schedule chosen by the
 // convergence check recorded in scenes/presets/nanoindentation_default.ini (made with the former
 // bond reading lambda = atomic): with all durations doubled, E_s and H changed by less than 2 %.
-// MODEL §9: the indenter oscillates on its contact stiffness with a period of about 1.7 ns at 2 mN,
-// and local damping removes about 60 % of the amplitude per half period, so each ramp is about one
-// period and each hold about 1.5 periods.
+// docs/model.md §9: the indenter oscillates on its contact stiffness with a period of about 1.7 ns
+// at 2 mN, and local damping removes about 60 % of the amplitude per half period, so each ramp is
+// about one period and each hold about 1.5 periods.
 IndenterLoad::IndenterLoad(Params& p) {
   schedule_.pMax = p.real("p_max", 2e-3, Range::positive(), "maximum load P_max [N]");
   schedule_.increments = static_cast<int>(
@@ -67,7 +67,7 @@ IndenterLoad::IndenterLoad(Params& p) {
   } else {
     schedule_.ramp =
         p.real("ramp_time", 1.6e-9, Range::positive(),
-               "linear ramp of each increment [s] (MODEL §9: about an indenter period)");
+               "linear ramp of each increment [s] (docs/model.md §9: about an indenter period)");
     schedule_.hold =
         p.real("hold_time", 2.4e-9, Range::nonNegative(), "hold after each increment [s]");
     schedule_.maxHold =
@@ -111,7 +111,8 @@ void IndenterLoad::reportSummary(const Scene&, std::map<std::string, std::string
   out["load_p_max_N"] = json::number(schedule_.pMax);
   out["load_schedule"] = json::quote(steps_ ? "steps" : "time");
   if (steps_) out["load_schedule_steps"] = std::to_string(*scheduleSteps());
-  // Rate of each loading ramp: p_max / increments over ramp_time (MODEL §9: grows with p_max).
+  // Rate of each loading ramp: p_max / increments over ramp_time (docs/model.md §9: grows with
+  // p_max).
   out["load_ramp_rate_N_per_s"] =
       json::number(schedule_.pMax / schedule_.increments / schedule_.ramp);
   out["load_schedule_end_s"] = json::number(endTime());

@@ -1,6 +1,6 @@
 #pragma once
-// Force-controlled indentation load, MODEL.md §9 (thesis 5.1, 5.3): the applied force P(t) on the
-// indenter follows the nanoindentation schedule
+// Force-controlled indentation load, docs/model.md §9 (thesis 5.1, 5.3): the applied force P(t) on
+// the indenter follows the nanoindentation schedule
 //   load in `increments` equal steps to p_max, each ramped linearly over ramp_time then held for
 //   hold_time; the hold at p_max lasts max_hold_time instead; unload in `unload_increments` equal
 //   steps with the same ramp and hold, ending with a hold at zero.

@@ -1,5 +1,5 @@
 #pragma once
-// Local non-viscous damping, MODEL.md §5 (thesis 4.2.3, eq. 4.18): after all other forces on a
+// Local non-viscous damping, docs/model.md §5 (thesis 4.2.3, eq. 4.18): after all other forces on a
 // body are summed, per component k: F_D,k = -alpha sign(v_k) |F_k|, sign(0) = 0. Applies to the
 // body groups listed in `groups` (default: particles and the indenter; a projectile is undamped).
 #include "core/Config.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Classic fourth-order Runge-Kutta for (x, v), MODEL.md §6 (thesis 4.3, eqs. 4.19-4.23): the
+// Classic fourth-order Runge-Kutta for (x, v), docs/model.md §6 (thesis 4.3, eqs. 4.19-4.23): the
 // force engines are evaluated at four stage states; x and v advance by h/6 (k1 + 2k2 + 2k3 + k4).
 #include "engines/Integrator.hpp"
 #include <vector>

@@ -1,8 +1,8 @@
 #pragma once
-// Spall (fragment) detection, MODEL.md §3 and §7 (thesis 4.1.4, Fig. 4.5): particles connected
+// Spall (fragment) detection, docs/model.md §3 and §7 (thesis 4.1.4, Fig. 4.5): particles connected
 // through intact bonds form components; a component holding a fixed body (blocked == kBlockAll,
-// the side layers of MODEL §7) is anchored, every other one has separated from the sample. The
-// definition is topological: a fragment counts as detached from the moment its last bond to the
+// the side layers of docs/model.md §7) is anchored, every other one has separated from the sample.
+// The definition is topological: a fragment counts as detached from the moment its last bond to the
 // anchored assembly breaks, even while contacts still press it against the crater.
 //
 // The spall_detector engine runs findFragments every `interval` steps into fragments.csv and at

@@ -312,7 +312,7 @@ void VtkRecorder::record(const Scene& scene) {
   s.bi = bd.i, s.bj = bd.j, s.intact = bd.intact;
   if (bonds_ != BondMode::None) s.b0 = bd.b0, s.breakStep = bd.breakStep;
   s.overlap.clear();
-  if (scene.find<HertzLaw>()) s.overlap = HertzValidity::perBody(scene); // MODEL §4
+  if (scene.find<HertzLaw>()) s.overlap = HertzValidity::perBody(scene); // docs/model.md §4
   lastStep_ = scene.stepIndex;
   ++frames_;
   impl_->arena.enqueue(

@@ -1,6 +1,6 @@
 #pragma once
 // VtkRecorder: writes the particle and bond series as .vtp frames plus ParaView .pvd collections
-// (DESIGN.md "Interfaces people will touch"). The header has no VTK includes: VTK stays in
+// The header has no VTK includes: VTK stays in
 // VtkRecorder.cpp and VtkReader.cpp.
 //
 // Each frame is copied from the scene on the simulation thread and written on a TBB task, so a

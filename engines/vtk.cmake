@@ -1,4 +1,4 @@
-# The VTK adapter: the only sources that include VTK headers (DESIGN.md). include() this from
+# The VTK adapter: the only sources that include VTK headers. include() this from
 # engines/CMakeLists.txt after the spall target exists and find_package(VTK ... IOXML) ran.
 target_sources(spall PRIVATE ${CMAKE_CURRENT_LIST_DIR}/VtkRecorder.cpp
                              ${CMAKE_CURRENT_LIST_DIR}/VtkErrors.cpp

@@ -1,4 +1,4 @@
-# spall-impact (MODEL.md §7-8): the impact scene with its presets. include() this from
+# spall-impact (docs/model.md §7-8): the impact scene with its presets. include() this from
 # scenes/CMakeLists.txt after spall_cli exists.
 set(_im ${CMAKE_CURRENT_LIST_DIR})
 set(_emb ${CMAKE_CURRENT_BINARY_DIR}/embedded)

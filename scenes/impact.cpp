@@ -1,7 +1,8 @@
-// spall-impact: the impact scene (MODEL.md §7-8, thesis 4.1.2, 4.1.5, 4.4). A steel sphere hits a
-// porous bonded YSZ block (scenes/impact.ini, presets scenes/presets/impact_*.ini). The projectile
-// is derived from [impact] (speed, angle, radius = auto) into [sphere.projectile]; the run writes
-// impact.csv, fragments.csv, ruptures.csv, energy.csv, vtk/ and summary.json into run.output.
+// spall-impact: the impact scene (docs/model.md §7-8, thesis 4.1.2, 4.1.5, 4.4). A steel sphere
+// hits a porous bonded YSZ block (scenes/impact.ini, presets scenes/presets/impact_*.ini). The
+// projectile is derived from [impact] (speed, angle, radius = auto) into [sphere.projectile]; the
+// run writes impact.csv, fragments.csv, ruptures.csv, energy.csv, vtk/ and summary.json into
+// run.output.
 #include "ImpactBase.hpp"
 #include "ImpactDefault.hpp"
 #include "ImpactSmoke.hpp"
@@ -22,8 +23,9 @@ namespace {
 
 const char* kUsage =
     "spall-impact [scene.ini] [--preset default|smoke] [--set section.key=value]...\n"
-    "A steel sphere (MODEL §8: 100 m/s, 90 deg, radius scaled to the box) hits a porous\n"
-    "bonded YSZ block whose side faces are fixed (MODEL §7); writes impact.csv, fragments.csv,\n"
+    "A steel sphere (docs/model.md §8: 100 m/s, 90 deg, radius scaled to the box) hits a porous\n"
+    "bonded YSZ block whose side faces are fixed (docs/model.md §7); writes impact.csv, "
+    "fragments.csv,\n"
     "ruptures.csv, energy.csv, vtk/ and summary.json (crater depth, broken bonds, rebound or\n"
     "residual velocity, fragments) into run.output. The projectile comes from [impact] (speed,\n"
     "angle, radius, gap, material); [sphere.projectile] is written by this program.";
@@ -47,7 +49,8 @@ ProjectileSetup deriveProjectile(Config& cfg) {
     throw ConfigError("spall-impact needs a [lattice] sample (the box sets the projectile's "
                       "radius and aim)");
   Params p(cfg, "impact");
-  const double speed = p.real("speed", 100, Range::positive(), "impact speed [m/s] (MODEL §8)");
+  const double speed =
+      p.real("speed", 100, Range::positive(), "impact speed [m/s] (docs/model.md §8)");
   const double angleDeg =
       p.real("angle", 90, Range{0, 90, true, false},
              "impact angle between the trajectory and the surface plane [deg]: 90 is head-on; "
@@ -64,7 +67,7 @@ ProjectileSetup deriveProjectile(Config& cfg) {
   const Vec3 origin = cfg.vec3("lattice.origin", d.origin, "lower corner of the box [m]");
   const Vec3 size = cfg.vec3("lattice.size", d.size, "box Lx Ly Lz [m]");
 
-  // MODEL §8, thesis 4.1.2: box side >= 3 projectile diameters, thickness 2-3 diameters.
+  // docs/model.md §8, thesis 4.1.2: box side >= 3 projectile diameters, thickness 2-3 diameters.
   const double side = std::min(size.x(), size.y()), thick = size.z();
   const double radius = given.value_or(std::min(side / 3, thick / 2) / 2);
   const double sideRatio = side / (2 * radius), thickRatio = thick / (2 * radius);
@@ -103,7 +106,7 @@ ProjectileSetup deriveProjectile(Config& cfg) {
         json::quote(given ? "given (impact.radius)"
                           : "auto: scaled to the box, diameter = min(side / 3, thickness / 2); "
                             "the thesis's 1/4 inch cannot share a box with 58 nm particles "
-                            "(MODEL §8, thesis 4.1.2)")},
+                            "(docs/model.md §8, thesis 4.1.2)")},
        {"box_side_over_diameter", json::number(sideRatio)},
        {"box_thickness_over_diameter", json::number(thickRatio)},
        {"box_rule_met", boxRule ? "true" : "false"},

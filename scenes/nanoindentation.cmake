@@ -1,4 +1,4 @@
-# spall-nanoindent (MODEL.md §9-10): the nanoindentation scene with its presets and the
+# spall-nanoindent (docs/model.md §9-10): the nanoindentation scene with its presets and the
 # Oliver-Pharr analysis. include() this from scenes/CMakeLists.txt after spall_cli exists.
 set(_ni ${CMAKE_CURRENT_LIST_DIR})
 set(_emb ${CMAKE_CURRENT_BINARY_DIR}/embedded)

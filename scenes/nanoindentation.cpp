@@ -1,4 +1,4 @@
-// spall-nanoindent: the nanoindentation scene (MODEL.md §9-10, thesis chapter 5). Runs the
+// spall-nanoindent: the nanoindentation scene (docs/model.md §9-10, thesis chapter 5). Runs the
 // scene of scenes/nanoindentation.ini with a preset (scenes/presets/nanoindentation_*.ini), then
 // analyses the P-h curve (ph.csv) with Oliver-Pharr and writes every result to summary.json.
 #include "NanoindentationBase.hpp"
@@ -58,7 +58,7 @@ op::OliverPharrOptions readAnalysisOptions(Config& cfg) {
   op::OliverPharrOptions o;
   o.fitFraction = a.real("fit_fraction", 0.7, Range{0, 1, true, true},
                          "unloading points with P >= fit_fraction P_max enter the stiffness "
-                         "fit (MODEL §10) [-]");
+                         "fit (docs/model.md §10) [-]");
   o.theta = a.real("theta", 0.75, Range::nonNegative(),
                    "geometric constant in h_c = h_max - theta P_max / S (thesis eq. 5.10) [-]");
   o.area = a.choice("area", "exact", {"exact", "printed"},
@@ -124,7 +124,7 @@ int run(int argc, char** argv) {
     takeMaterials(scene, scene.bodies.unique(BodyGroup::Indenter, "analysis"), opts);
     const op::OliverPharrResult r =
         op::analyze(op::readPhCsv(runner.outputDir() + "/ph.csv"), opts);
-    // MODEL §9: h_f is the depth where contact is lost; without a loss, the analysis's h_f
+    // docs/model.md §9: h_f is the depth where contact is lost; without a loss, the analysis's h_f
     // (the first zero reaction, or zero load, after the peak).
     const double hf = ctrl->finalDepth().value_or(r.hf);
     extra["P_max_N"] = json::number(r.Pmax);

@@ -26,3 +26,7 @@ add_test(NAME run_directory
                  $<TARGET_FILE:spall-nanoindent> $<TARGET_FILE:spall-analyze>
                  ${CMAKE_CURRENT_BINARY_DIR}/run_directory)
 set_tests_properties(run_directory PROPERTIES TIMEOUT 600)
+
+# Nothing in the repository points outside it: physics is cited as docs/model.md sections.
+add_test(NAME self_contained_docs COMMAND ${CMAKE_CURRENT_LIST_DIR}/self_contained_docs.sh
+                                          ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,5 @@
-# Impact engines and the impact scene (MODEL.md §7-8). include() this after find_package(Catch2 2)
-# and include(Catch), in a project with the spall target and scenes/impact.cmake.
+# Impact engines and the impact scene (docs/model.md §7-8). include() this after find_package(Catch2
+# 2) and include(Catch), in a project with the spall target and scenes/impact.cmake.
 add_executable(test_impact ${CMAKE_CURRENT_LIST_DIR}/test_impact.cpp)
 target_link_libraries(test_impact PRIVATE spall Catch2::Catch2WithMain)
 catch_discover_tests(test_impact)

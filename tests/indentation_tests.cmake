@@ -1,4 +1,4 @@
-# Nanoindentation tests (MODEL.md §9-10). include() this after find_package(Catch2 2) and
+# Nanoindentation tests (docs/model.md §9-10). include() this after find_package(Catch2 2) and
 # include(Catch), in a project with the spall (engines/indentation.cmake), spall_analysis and
 # spall-nanoindent targets.
 add_executable(test_indentation ${CMAKE_CURRENT_LIST_DIR}/test_indentation.cpp)

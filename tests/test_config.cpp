@@ -1,4 +1,4 @@
-// Configuration errors name the key and its origin in one line (DESIGN.md, "Errors").
+// Configuration errors name the key and its origin in one line.
 #include "TestScene.hpp"
 #include "core/Config.hpp"
 #include "core/Error.hpp"

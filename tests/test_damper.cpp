@@ -1,4 +1,4 @@
-// Local non-viscous damping (MODEL §5, thesis eq. 4.18).
+// Local non-viscous damping (docs/model.md §5, thesis eq. 4.18).
 #include "TestScene.hpp"
 #include "engines/LocalDamper.hpp"
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Same input and seed give bitwise-identical results for any thread count (DESIGN.md), also
+// Same input and seed give bitwise-identical results for any thread count (docs/model.md §12), also
 // while bonds break.
 #include "TestScene.hpp"
 #include "core/Parallel.hpp"

@@ -1,7 +1,7 @@
-// Energy conservation of the undamped bonded block (MODEL §3, §4, §6): kinetic + bond + contact.
-// RK4 damps an oscillation of frequency w by ~ (w dt)^6 / 144 of its energy per step, so over a
-// fixed number of steps the energy error falls ~64x when dt halves; velocity Verlet conserves a
-// shadow energy, so its error stays bounded and falls ~4x (second order).
+// Energy conservation of the undamped bonded block (docs/model.md §3, §4, §6): kinetic + bond +
+// contact. RK4 damps an oscillation of frequency w by ~ (w dt)^6 / 144 of its energy per step, so
+// over a fixed number of steps the energy error falls ~64x when dt halves; velocity Verlet
+// conserves a shadow energy, so its error stays bounded and falls ~4x (second order).
 #include "TestScene.hpp"
 #include "engines/Integrator.hpp"
 #include <catch2/catch.hpp>

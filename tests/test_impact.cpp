@@ -1,4 +1,4 @@
-// Impact engines (MODEL.md §7-8): fragment detection over intact bonds, and the impact
+// Impact engines (docs/model.md §7-8): fragment detection over intact bonds, and the impact
 // recorder's contact force against the projectile's momentum balance.
 #include "TestScene.hpp"
 #include "core/Microstructure.hpp"
@@ -138,7 +138,7 @@ TEST_CASE("fragment labels and order do not depend on the order of the bonds") {
 }
 
 namespace {
-// A small sample hit head-on at 100 m/s by an undamped steel sphere (MODEL §5, §8).
+// A small sample hit head-on at 100 m/s by an undamped steel sphere (docs/model.md §5, §8).
 std::string impactScene(const std::string& integrator) {
   return R"(
 [material.1]

@@ -1,4 +1,4 @@
-// Nanoindentation (MODEL.md §9-10): the load schedule, the indenter placement, an end-to-end
+// Nanoindentation (docs/model.md §9-10): the load schedule, the indenter placement, an end-to-end
 // force-controlled indentation analysed with Oliver-Pharr, contact loss and depth control.
 #include "NanoindentationThesis.hpp"
 #include "NanoindentationThesisFullProcedure.hpp"
@@ -28,7 +28,7 @@ namespace {
 
 using test::freshDir;
 
-// A tiny porous block (7 x 7 x 5 sites of R = 58 nm) under the sapphire sphere of MODEL §9,
+// A tiny porous block (7 x 7 x 5 sites of R = 58 nm) under the sapphire sphere of docs/model.md §9,
 // centred over the middle column; `extra` (a later layer) adds or overrides keys.
 Config scene(const fs::path& out, const std::string& extra) {
   Config c = Config::fromString(
@@ -168,8 +168,8 @@ TEST_CASE("end-to-end nanoindentation: loading, recovery on unloading, finite E 
                 << " broken " << s.ruptures.size());
   CHECK(r.Pmax == 1e-3);
   CHECK(r.hmax == Approx(h3).epsilon(1e-12));
-  // Unloading: the indenter leaves the surface (MODEL §9) and the depth recovers. No bond breaks
-  // at this load, so the recovery is complete: h_f is zero to within the surface particle's
+  // Unloading: the indenter leaves the surface (docs/model.md §9) and the depth recovers. No bond
+  // breaks at this load, so the recovery is complete: h_f is zero to within the surface particle's
   // rebound (well below 1 % of h_max), not a residual impression.
   REQUIRE(ctrl->finalDepth());
   const double hf = *ctrl->finalDepth();

@@ -1,5 +1,5 @@
 // Uniaxial-strain compression of a dense bonded block against the lattice value derived from the
-// bond stiffnesses (MODEL §3, "scale check").
+// bond stiffnesses (docs/model.md §3, "scale check").
 //
 // Derivation. Simple cubic lattice, spacing a; bonds to the 6 face (length a, stiffness k1), 12
 // edge (sqrt2 a, k2) and 8 corner (sqrt3 a, k3) neighbours. Under the affine uniaxial strain
@@ -83,7 +83,7 @@ TEST_CASE("uniaxial strain of a dense block gives the analytic lattice stiffness
                      << " Pa");
     CHECK(r.measured == Approx(r.expected).epsilon(0.02));
     const double k = std::pow(116e-9, 2) * ysz.E / ysz.lambda;
-    CHECK(r.c11 == Approx(13 * k / (3 * 116e-9)).epsilon(1e-9)); // MODEL §3: ~190 TPa
+    CHECK(r.c11 == Approx(13 * k / (3 * 116e-9)).epsilon(1e-9)); // docs/model.md §3: ~190 TPa
   }
   SECTION("lambda = atomic, tension (sine branch, u << delta)") {
     const Result r = compress("atomic", 1e-5);

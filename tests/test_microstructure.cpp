@@ -1,4 +1,5 @@
-// Porous lattice microstructures (MODEL §1-3): counts, nesting, neighbour classes, determinism.
+// Porous lattice microstructures (docs/model.md §1-3): counts, nesting, neighbour classes,
+// determinism.
 #include "core/Error.hpp"
 #include "core/Microstructure.hpp"
 #include <catch2/catch.hpp>
@@ -29,7 +30,7 @@ TEST_CASE("dense lattice: particle and per-class bond counts") {
   CHECK(r.bondsByClass[0] == 3u * n * n * (n - 1));             // face
   CHECK(r.bondsByClass[1] == 6u * n * (n - 1) * (n - 1));       // edge
   CHECK(r.bondsByClass[2] == 4u * (n - 1) * (n - 1) * (n - 1)); // corner
-  CHECK(s.bodies.m[0] == Approx(6060 * std::pow(116e-9, 3)));   // MODEL §1: m = rho a^3
+  CHECK(s.bodies.m[0] == Approx(6060 * std::pow(116e-9, 3)));   // docs/model.md §1: m = rho a^3
   for (std::size_t k = 0; k < s.bonds.size(); ++k) {
     const double len = (s.bodies.x[s.bonds.j[k]] - s.bodies.x[s.bonds.i[k]]).norm();
     CHECK(s.bonds.b0[k] == len); // every bond starts relaxed

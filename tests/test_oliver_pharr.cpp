@@ -1,4 +1,4 @@
-// Oliver-Pharr analysis (MODEL.md section 10) against the Hertz elastic solution, plus the
+// Oliver-Pharr analysis (docs/model.md §10) against the Hertz elastic solution, plus the
 // refusals and the CSV reader.
 #include "OliverPharr.hpp"
 
@@ -20,7 +20,7 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 constexpr double Er = 150e9; // Pa, the reduced modulus the synthetic curves are built with
-constexpr double R = 500e-9; // m, indenter radius (MODEL.md section 9)
+constexpr double R = 500e-9; // m, indenter radius (docs/model.md §9)
 
 // Hertz sphere on an elastic half-space, P = 4/3 E_r sqrt(R) h^(3/2), solved for h.
 double hertzDepth(double P) {

@@ -1,4 +1,4 @@
-// The project's own random numbers (MODEL §2).
+// The project's own random numbers (docs/model.md §2).
 #include "core/Rng.hpp"
 #include <algorithm>
 #include <catch2/catch.hpp>

@@ -37,7 +37,7 @@ BUILD = os.path.join(ROOT, "build", "release")
 NANO = os.path.join(BUILD, "scenes", "spall-nanoindent")
 ANALYZE = os.path.join(BUILD, "tools", "analysis", "spall-analyze")
 
-# ---------------------------------------------------------------- model constants (MODEL.md)
+# ---------------------------------------------------------------- model constants (docs/model.md)
 A_LAT = 116e-9          # lattice spacing a = 2R [m]
 R_P = 58e-9             # particle radius [m]
 E_YSZ, NU_YSZ = 200e9, 0.25
@@ -842,7 +842,7 @@ def report(cfg, cases, res, walls, total_wall, args):
     md.append("\n%CASE6_TEXT%\n")
 
     # ---------------- case 7: lambda
-    md.append("## 7. The lambda choice (MODEL §3): atomic vs pair distance (5 mN, 15 %, seed 1)\n")
+    md.append("## 7. The lambda choice (docs/model.md §3): atomic vs pair distance (5 mN, 15 %, seed 1)\n")
     la, lp = "seed_1_5mN_p15", "lambda_pair_5mN_p15"
 
     def onset(ph):
@@ -917,7 +917,7 @@ def report(cfg, cases, res, walls, total_wall, args):
                  s_pa=s_pa)
 
     # ---------------- case 8: refusals
-    md.append("## 8. Oliver-Pharr refuses curves it cannot analyse (MODEL §10)\n")
+    md.append("## 8. Oliver-Pharr refuses curves it cannot analyse (docs/model.md §10)\n")
     src = os.path.join(res["porosity_15_3mN"]["dir"], "ph.csv")
     with open(src) as f:
         lines = f.read().splitlines()
@@ -1019,7 +1019,7 @@ def case6_text(F):
           "(4) the block here is smaller than the thesis's 100k particles (sides and bottom "
           "fixed within ~1.5 indenter radii) and one seed per porosity. The thesis does not "
           "state its lambda, time step count or schedule, so these runs test the model as "
-          "specified in MODEL.md; they do not reproduce Table 6.1, and nothing was calibrated.")
+          "specified in docs/model.md; they do not reproduce Table 6.1, and nothing was calibrated.")
     return s
 
 

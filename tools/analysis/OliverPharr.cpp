@@ -82,7 +82,7 @@ OliverPharrResult analyze(const PhCurve& curve, const OliverPharrOptions& o) {
   if (!(r.hmax > 0))
     fail("depth at the start of unloading h_max = " + num(r.hmax) + " m is not positive");
 
-  // Fit window: the first stretch of unloading with P >= fitFraction * P_max (MODEL.md section 10).
+  // Fit window: the first stretch of unloading with P >= fitFraction * P_max (docs/model.md §10).
   std::size_t end = peak;
   while (end < n && P[end] >= o.fitFraction * r.Pmax) ++end;
   r.nFit = static_cast<int>(end - peak);
@@ -112,7 +112,7 @@ OliverPharrResult analyze(const PhCurve& curve, const OliverPharrOptions& o) {
     fail("unloading slope S = " + num(r.S) +
          " N/m is not positive (the depth does not recover on unloading)");
 
-  // h_f: depth where contact is lost (MODEL.md section 9): the first zero reaction after the
+  // h_f: depth where contact is lost (docs/model.md §9): the first zero reaction after the
   // peak. The indenter still moves when the applied load reaches zero, so a curve without a
   // reaction column falls back to the first zero-load point, else the last recorded depth.
   const bool byReaction = curve.reaction.size() == n;
@@ -143,7 +143,7 @@ OliverPharrResult analyze(const PhCurve& curve, const OliverPharrOptions& o) {
 
   // Reduced modulus, thesis eq. 5.5: E_r = sqrt(pi)/2 * S / sqrt(A).
   r.Er = std::sqrt(pi) / 2 * r.S / std::sqrt(r.A);
-  // Sample modulus from 1/E_r = (1 - nu_s^2)/E_s + (1 - nu_i^2)/E_i (MODEL.md section 10).
+  // Sample modulus from 1/E_r = (1 - nu_s^2)/E_s + (1 - nu_i^2)/E_i (docs/model.md §10).
   const double indenterCompliance = (1 - o.indenterNu * o.indenterNu) / o.indenterE;
   const double sampleCompliance = 1 / r.Er - indenterCompliance;
   if (!(sampleCompliance > 0))

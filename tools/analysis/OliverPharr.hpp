@@ -1,6 +1,6 @@
 #pragma once
 // Oliver-Pharr analysis of a load-depth (P-h) curve: stiffness, contact depth, contact area,
-// reduced and sample modulus, hardness (MODEL.md section 10, thesis 5.2, eqs. 5.5-5.11).
+// reduced and sample modulus, hardness (docs/model.md §10, thesis 5.2, eqs. 5.5-5.11).
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,10 +21,10 @@ struct PhCurve {
 };
 
 struct OliverPharrOptions {
-  // Unloading points with P >= fitFraction * P_max enter the stiffness fit (MODEL.md section 10).
+  // Unloading points with P >= fitFraction * P_max enter the stiffness fit (docs/model.md §10).
   double fitFraction = 0.7;
   double theta = 0.75;            // geometric constant of a spherical indenter (thesis eq. 5.9)
-  double indenterRadius = 500e-9; // R_i, m (MODEL.md section 9)
+  double indenterRadius = 500e-9; // R_i, m (docs/model.md §9)
   double indenterE = 345e9;       // Pa; +infinity means a rigid indenter
   double indenterNu = 0.29, sampleNu = 0.25;
   enum class Area {

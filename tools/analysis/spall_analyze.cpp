@@ -1,4 +1,4 @@
-// spall-analyze: Oliver-Pharr analysis of a run's ph.csv (MODEL.md section 10).
+// spall-analyze: Oliver-Pharr analysis of a run's ph.csv (docs/model.md §10).
 #include "OliverPharr.hpp"
 
 #include <charconv>
