@@ -4,9 +4,9 @@
 # Usage: self_contained_docs.sh <source dir>
 set -u
 cd "$1" || exit 1
-hits=$(grep -rn -I -E '\.\./shared|MODEL\.md|DESIGN\.md|MODEL §' . \
-  --exclude-dir=.git --exclude-dir='build*' --exclude-dir='out*' --exclude-dir=.cache \
-  --exclude=self_contained_docs.sh)
+# The pattern is written with brackets so that this file does not match it itself.
+hits=$(grep -rn -I -E '[.][.]/shared|MODEL[.]md|DESIGN[.]md|MODEL[ ]§' . \
+  --exclude-dir=.git --exclude-dir='build*' --exclude-dir='out*' --exclude-dir=.cache)
 if [ -n "$hits" ]; then
   echo "references outside the repository (cite docs/model.md sections instead):"
   echo "$hits"
