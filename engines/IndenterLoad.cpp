@@ -31,8 +31,8 @@ double LoadSchedule::load(double t) const {
 }
 
 // Defaults: 2 mN, inside the thesis's 1-5 mN (Fig. 6.9), and a schedule chosen by the
-// convergence check recorded in scenes/presets/nanoindentation_default.ini (made with the former
-// bond reading lambda = atomic): with all durations doubled, E_s and H changed by less than 2 %.
+// convergence check recorded in scenes/presets/nanoindentation_default.ini: with all durations
+// doubled, E_s and H change by less than 2 % (under both the pair_distance and atomic readings).
 // docs/model.md §9: the indenter oscillates on its contact stiffness with a period of about 1.7 ns
 // at 2 mN, and local damping removes about 60 % of the amplitude per half period, so each ramp is
 // about one period and each hold about 1.5 periods.
