@@ -1,4 +1,4 @@
-# Analysis library (Oliver-Pharr, MODEL.md section 10): part of libspall, used by the oliver_pharr
+# Analysis library (Oliver-Pharr, docs/model.md §10): part of libspall, used by the oliver_pharr
 # engine and by tools/analysis/spall-analyze.
 add_library(spall_analysis OBJECT OliverPharr.cpp)
 target_include_directories(spall_analysis PUBLIC ${PROJECT_SOURCE_DIR})

@@ -10,7 +10,8 @@ namespace spall {
 
 Projectile readProjectile(Config& c, const Scene& s, const LatticeSpec& box) {
   Params p(c, "projectile");
-  const double speed = p.real("speed", 100, Range::positive(), "impact speed [m/s] (MODEL §8)");
+  const double speed =
+      p.real("speed", 100, Range::positive(), "impact speed [m/s] (docs/model.md §8)");
   const double angleDeg =
       p.real("angle", 90, Range{0, 90, true, false},
              "impact angle between the trajectory and the surface plane [deg]: 90 is head-on; "
@@ -23,7 +24,7 @@ Projectile readProjectile(Config& c, const Scene& s, const LatticeSpec& box) {
   const auto material = p.integer("material", 1, Range::closed(0, double(s.materials.size()) - 1),
                                   "material id of the projectile");
 
-  // MODEL §8, thesis 4.1.2: box side >= 3 projectile diameters, thickness 2-3 diameters.
+  // docs/model.md §8, thesis 4.1.2: box side >= 3 projectile diameters, thickness 2-3 diameters.
   const double side = std::min(box.size.x(), box.size.y()), thick = box.size.z();
   const double radius = given.value_or(std::min(side / 3, thick / 2) / 2);
   if (radius > side)
@@ -63,7 +64,7 @@ Projectile readProjectile(Config& c, const Scene& s, const LatticeSpec& box) {
         json::quote(given ? "given (projectile.radius)"
                           : "auto: scaled to the box, diameter = min(side / 3, thickness / 2); "
                             "the thesis's 1/4 inch cannot share a box with 58 nm particles "
-                            "(MODEL §8, thesis 4.1.2)")},
+                            "(docs/model.md §8, thesis 4.1.2)")},
        {"box_side_over_diameter", json::number(sideRatio)},
        {"box_thickness_over_diameter", json::number(thickRatio)},
        {"box_rule_met", boxRule ? "true" : "false"},

@@ -1,6 +1,6 @@
 #pragma once
-// The [projectile] generator (MODEL.md §8, thesis 4.1.2): a sphere of group projectile aimed at
-// the centre of the [lattice] box's top face, with
+// The [projectile] generator (docs/model.md §8, thesis 4.1.2): a sphere of group projectile aimed
+// at the centre of the [lattice] box's top face, with
 //   speed  [m/s], angle [deg] between the trajectory and the surface plane (90: head-on; below
 //   90 it also moves along +x), radius [m] or auto (diameter = min(side / 3, thickness / 2) of
 //   the box), gap [m] (clearance after the placement onto the first particle in its path),

@@ -54,6 +54,6 @@ void BoundaryConditions::reportSummary(const Scene&,
 }
 
 SPALL_REGISTER_ENGINE(BoundaryConditions, "boundary_conditions",
-                      "fix the outer particle layer of chosen faces (MODEL §7)");
+                      "fix the outer particle layer of chosen faces (docs/model.md §7)");
 
 } // namespace spall

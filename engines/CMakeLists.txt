@@ -28,3 +28,8 @@ target_sources(spall PRIVATE $<TARGET_OBJECTS:spall_engines>)
 target_link_libraries(spall_engines PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_link_libraries(spall PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 vtk_module_autoinit(TARGETS spall_engines MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+
+# The bond and contact passes vectorise only with a sqrt that need not set errno (g++ 12 reports
+# "control flow in loop" otherwise); nothing in spall reads errno.
+set_source_files_properties(BondForce.cpp HertzLaw.cpp TARGET_DIRECTORY spall_engines
+                            PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -19,7 +19,8 @@ void ImpactRecorder::setup(Scene& s) {
   // The contact force comes from the scene; the Hertz validity columns from the Hertz law.
   hertz_ = s.find<HertzLaw>();
   if (!hertz_)
-    throw ConfigError(label() + " records the Hertz validity monitor: add hertz_law to engines.list");
+    throw ConfigError(label() +
+                      " records the Hertz validity monitor: add hertz_law to engines.list");
   const Bodies& b = s.bodies;
   projectile_ = b.unique(BodyGroup::Projectile, label());
   surface_ = -std::numeric_limits<double>::infinity();

@@ -39,7 +39,8 @@ void IndenterController::setup(Scene& s) {
   // The contact force comes from the scene; the Hertz validity columns from the Hertz law.
   hertz_ = s.find<HertzLaw>();
   if (!hertz_)
-    throw ConfigError(label() + " records the Hertz validity monitor: add hertz_law to engines.list");
+    throw ConfigError(label() +
+                      " records the Hertz validity monitor: add hertz_law to engines.list");
   ind_ = s.bodies.unique(BodyGroup::Indenter, label());
   load_ = s.find<IndenterLoad>();
   Bodies& b = s.bodies;
@@ -187,7 +188,8 @@ void IndenterController::reportSummary(const Scene&,
   if (lateral_) out["indenter_lateral_drift_max_m"] = json::number(driftMax_);
 }
 
-SPALL_REGISTER_ENGINE(IndenterController, "indenter_controller",
-                      "nanoindentation control (force or depth), ph.csv, contact loss (MODEL §9)");
+SPALL_REGISTER_ENGINE(
+    IndenterController, "indenter_controller",
+    "nanoindentation control (force or depth), ph.csv, contact loss (docs/model.md §9)");
 
 } // namespace spall

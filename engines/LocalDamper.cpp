@@ -34,6 +34,6 @@ void LocalDamper::addForces(const Scene& s, const State& st, Vec3* f) {
       std::plus<>());
 }
 
-SPALL_REGISTER_ENGINE(LocalDamper, "local_damper", "local non-viscous damping (MODEL §5)");
+SPALL_REGISTER_ENGINE(LocalDamper, "local_damper", "local non-viscous damping (docs/model.md §5)");
 
 } // namespace spall

@@ -17,7 +17,7 @@ OliverPharrAnalysis::OliverPharrAnalysis(Params& p)
                               "(empty: the only one)")) {
   opts_.fitFraction = p.real("fit_fraction", 0.7, Range{0, 1, true, true},
                              "unloading points with P >= fit_fraction P_max enter the stiffness "
-                             "fit (MODEL §10) [-]");
+                             "fit (docs/model.md §10) [-]");
   opts_.theta = p.real("theta", 0.75, Range::nonNegative(),
                        "geometric constant in h_c = h_max - theta P_max / S (thesis eq. 5.10) [-]");
   opts_.area = p.choice("area", "exact", {"exact", "printed"},
@@ -92,7 +92,8 @@ std::string OliverPharrAnalysis::report(const Scene&) const {
   return buf;
 }
 
-SPALL_REGISTER_ENGINE(OliverPharrAnalysis, "oliver_pharr",
-                      "Oliver-Pharr analysis of the P-h curve at the end of the run (MODEL §10)");
+SPALL_REGISTER_ENGINE(
+    OliverPharrAnalysis, "oliver_pharr",
+    "Oliver-Pharr analysis of the P-h curve at the end of the run (docs/model.md §10)");
 
 } // namespace spall

@@ -1,9 +1,9 @@
 #pragma once
-// The oliver_pharr engine: at the end of the run, the Oliver-Pharr analysis (MODEL.md §10,
+// The oliver_pharr engine: at the end of the run, the Oliver-Pharr analysis (docs/model.md §10,
 // analysis/OliverPharr.hpp) of the indenter controller's P-h curve, read from memory (the same
 // numbers as ph.csv). Its results go to summary.json (E_r, E_s, H, S, h_max, h_f, h_c, A) and to
-// the run's report lines. h_f is the depth where the indenter lost contact (MODEL §9), else the
-// analysis's own (first zero reaction or zero load after the peak). Indenter radius and moduli
+// the run's report lines. h_f is the depth where the indenter lost contact (docs/model.md §9), else
+// the analysis's own (first zero reaction or zero load after the peak). Indenter radius and moduli
 // come from the scene; the sample's Poisson ratio from the particle nearest to the indenter at the
 // start (the surface layer, if the sample has several materials).
 #include "analysis/OliverPharr.hpp"

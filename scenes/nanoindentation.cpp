@@ -1,5 +1,5 @@
-// spall-nanoindent: the nanoindentation scene (MODEL.md §9-10, thesis chapter 5) as a preset of
-// the runner: scenes/nanoindentation.ini with a preset (scenes/presets/nanoindentation_*.ini).
+// spall-nanoindent: the nanoindentation scene (docs/model.md §9-10, thesis chapter 5) as a preset
+// of the runner: scenes/nanoindentation.ini with a preset (scenes/presets/nanoindentation_*.ini).
 // `spall-run scenes/nanoindentation.ini [preset.ini]` gives the same result.
 #include "NanoindentationBase.hpp"
 #include "NanoindentationDefault.hpp"

@@ -31,3 +31,7 @@ set_tests_properties(run_directory PROPERTIES TIMEOUT 600)
 add_executable(test_registration ${CMAKE_CURRENT_LIST_DIR}/test_registration.cpp)
 target_link_libraries(test_registration PRIVATE spall_core Catch2::Catch2WithMain)
 catch_discover_tests(test_registration)
+
+# Nothing in the repository points outside it: physics is cited as docs/model.md sections.
+add_test(NAME self_contained_docs COMMAND ${CMAKE_CURRENT_LIST_DIR}/self_contained_docs.sh
+                                          ${PROJECT_SOURCE_DIR})
