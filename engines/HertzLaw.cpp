@@ -123,13 +123,17 @@ void HertzLaw::fillCommitted(Scene& s) const {
   if (!s.contactForcesWanted()) return;
   const auto& c = s.contacts;
   const Vec3* x = s.bodies.x.data();
-  const bool cached = lawsOfRebuild_ == c.rebuilds && pairLaws_.size() == c.size();
+  const bool cached = lawsOfRebuild_ == c.rebuilds && reach_.size() == c.size();
   auto& out = s.committedPairForces();
   parallelFor(
       c.size(),
       [&](std::size_t p) {
-        out[p] += cached ? hertzForce(x[c.j[p]] - x[c.i[p]], pairLaws_[p].reach, pairLaws_[p].coef)
-                         : pairForce(s, x, p);
+        if (!cached) {
+          out[p] += pairForce(s, x, p);
+          return;
+        }
+        const Vec3 d = x[c.j[p]] - x[c.i[p]];
+        out[p] += hertzCoefficient(d.norm(), reach_[p], law_[p]) * d;
       },
       4096);
 }
