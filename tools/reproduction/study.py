@@ -1,0 +1,85 @@
+#!/usr/bin/python3
+"""Reproduction study of the thesis's nanoindentation findings (MODEL §11 as docs/model.md
+restates it): runs the cases of cases.py and writes docs/reproduction.md.
+
+usage (from the repository root):
+  /usr/bin/python3 tools/reproduction/study.py [--jobs 2] [--no-reuse] [--around READING:SCHED]
+                                               [--report-only]
+
+The crossed block (reading x schedule) runs first; the one-factor-at-a-time runs then vary the
+closest combination (chosen from the crossed block by the distance of E_s and H to Table 6.1
+unless --around names it, e.g. pair_distance:qs). Runs already done (summary.json present) are
+reused unless --no-reuse. Every run lies in out/reproduction/<case>/ with command.txt.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cases  # noqa: E402
+import runner  # noqa: E402
+
+OUT = "out/reproduction"
+
+
+def available_readings():
+    """The bond readings the built spall-nanoindent knows (delta_literal came later)."""
+    txt = subprocess.run([runner.SCENES["nanoindent"], "--list-engines"], capture_output=True,
+                         text=True).stdout
+    line = next((ln for ln in txt.splitlines() if ln.strip().startswith("lambda =")), "")
+    return tuple(r for r in cases.READINGS if r == "pair_distance" or r in line)
+
+
+def closest(results, crossed):
+    """The crossed combination whose E_s and H lie closest to Table 6.1 (log distance)."""
+    import claims
+    best = min(crossed, key=lambda n: claims.table_distance(results.get(n)))
+    f = crossed[best]["factors"]
+    return f["reading"], f["schedule"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--no-reuse", action="store_true")
+    ap.add_argument("--around", help="READING:SCHED (qs or a step count)")
+    ap.add_argument("--report-only", action="store_true")
+    ap.add_argument("--phase", choices=("crossed", "all"), default="all")
+    args = ap.parse_args()
+    os.chdir(runner.ROOT)
+    os.makedirs(OUT, exist_ok=True)
+    timing_path = os.path.join(OUT, "timing.json")
+    timing = json.load(open(timing_path)) if os.path.exists(timing_path) else {}
+    readings = available_readings()
+    t0 = time.time()
+    crossed = cases.crossed(OUT, readings)
+    if not args.report_only:
+        print(f"crossed block: {len(crossed)} runs", flush=True)
+        runner.run_all("nanoindent", crossed, args.jobs, reuse=not args.no_reuse)
+        if args.phase == "crossed":
+            return 0
+    import report
+    results = report.load(crossed)
+    if args.around:
+        r, s = args.around.split(":")
+        around = (r, s if s == "qs" else int(s))
+    else:
+        around = closest(results, crossed)
+    oaat = cases.one_at_a_time(OUT, *around, readings=readings)
+    if args.phase == "all" and not args.report_only:
+        print(f"one factor at a time around {around}: {len(oaat)} runs", flush=True)
+        runner.run_all("nanoindent", oaat, args.jobs, reuse=not args.no_reuse)
+    if not args.report_only:
+        timing.setdefault("invocations", []).append(
+            dict(start=time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime(t0)),
+                 wall_s=time.time() - t0, phase=args.phase))
+        json.dump(timing, open(timing_path, "w"), indent=1)
+    if args.phase == "all":
+        report.write(crossed, oaat, around, readings, timing)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
