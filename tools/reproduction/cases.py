@@ -144,8 +144,8 @@ def oaat_prefix(reading, schedule):
 
 
 def one_at_a_time(out_root, reading, schedule, readings=READINGS):
-    """Runs around the closest combination (reading, schedule), and each other reading's
-    P_max, porosity and particle-size end points at the quasi-static schedule. All with
+    """Runs around the closest combination (reading, schedule), and every reading's P_max and
+    porosity end points at the quasi-static schedule (unless that is the closest). All with
     velocity Verlet at 0.9 dt_crit (a quarter of RK4's cost per step, so the study fits its
     budget on a shared machine); each reading's base point runs with both integrators."""
     vv = dict(integrator="vv")
@@ -155,7 +155,7 @@ def one_at_a_time(out_root, reading, schedule, readings=READINGS):
     for p in (1, 3):
         c.append(case(out_root, f"{t}_{p}mN", reading=reading, schedule=schedule,
                       p_max=p * 1e-3, **vv))
-    for por in (5, 10, 20, 30):
+    for por in (5, 20, 30):
         c.append(case(out_root, f"{t}_p{por}", reading=reading, schedule=schedule,
                       porosity=por / 100, **vv))
     for seed in (2, 3, 4):
@@ -165,12 +165,14 @@ def one_at_a_time(out_root, reading, schedule, readings=READINGS):
         c.append(case(out_root, f"{t}_R{R}", reading=reading, schedule=schedule,
                       radius=R * 1e-9, **vv))
     for r in readings:
-        if r == reading:
+        if r == reading and schedule == "qs":
             continue
         tr = oaat_prefix(r, "qs")
         c.append(case(out_root, tr, reading=r, **vv))
         for p in (1, 3):
             c.append(case(out_root, f"{tr}_{p}mN", reading=r, p_max=p * 1e-3, **vv))
+        if r == "atomic":
+            continue  # 15 times the steps: its porosity series is docs/validation.md's case 3
         for por in (5, 30):
             c.append(case(out_root, f"{tr}_p{por}", reading=r, porosity=por / 100, **vv))
     return dict(c)

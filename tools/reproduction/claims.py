@@ -36,8 +36,9 @@ def pop_in_claim(base):
         return "not run", None
     if not base["pop_ins"]:
         first = base["first_rupture_load"]
-        return (f"no pop-in up to {base['p_max']:g} mN (first rupture at {f3(first)} mN)",
-                False)
+        return (f"no pop-in up to {base['p_max']:g} mN (" +
+                (f"first rupture at {f3(first)} mN)" if first is not None else
+                 "no bond breaks)"), False)
     p = base["pop_in_loads"][0]
     ok = POP_FROM[0] <= p <= POP_FROM[1]
     loads = ", ".join(f"{x:.2f}" for x in base["pop_in_loads"][:5])
@@ -107,15 +108,16 @@ def porosity_claim(por):
 
 
 def table_claim(por):
-    vals = [m for m in por.values() if m is not None and m["E_s"] is not None
-            and m["H"] is not None]
-    if not vals:
+    pts = sorted((p, m) for p, m in por.items() if m is not None and m["E_s"] is not None
+                 and m["H"] is not None)
+    if not pts:
         return "not run", None
-    E = [m["E_s"] for m in vals]
-    H = [m["H"] for m in vals]
+    E = [m["E_s"] for _, m in pts]
+    H = [m["H"] for _, m in pts]
     inside = all(E_RANGE[0] <= e <= E_RANGE[1] for e in E) and \
         all(H_RANGE[0] <= h <= H_RANGE[1] for h in H)
-    txt = f"E_s {min(E):.3g}-{max(E):.3g} GPa, H {min(H):.3g}-{max(H):.3g} GPa"
+    txt = (f"porosity {', '.join(f'{p:g}' for p, _ in pts)} %: E_s {min(E):.3g}-{max(E):.3g} "
+           f"GPa, H {min(H):.3g}-{max(H):.3g} GPa")
     if not inside:
         txt += (f"; x{min(E) / E_RANGE[0]:.2g}-{max(E) / E_RANGE[1]:.2g} of E's ends, "
                 f"x{min(H) / H_RANGE[0]:.2g}-{max(H) / H_RANGE[1]:.2g} of H's")

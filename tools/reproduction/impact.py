@@ -62,12 +62,17 @@ def measure(run_dir):
     imp = s.get("impact", {})
     v = imp.get("final_velocity_m_s", [0, 0, 0])
     g.update(broken=int(s.get("broken_bonds", 0)), rebound=float(v[2]),
+             surface_drop=float(s.get("crater_depth_m") or 0.0),
              final_speed=float(np.linalg.norm(v)), outcome=s.get("outcome"),
              in_contact=bool(imp.get("in_contact_at_end")),
              penetration=float(s.get("penetration_max_m", 0)), wall=float(s["wall_time_s"]),
              steps=int(s["steps"]), summary_fragments=s.get("fragment_sizes", []),
              restitution=imp.get("normal_restitution"))
     return g
+
+
+def nm(x):
+    return round(x * 1e9, 1)
 
 
 def threshold(rows, pred):
@@ -99,13 +104,16 @@ def report(res, walls, total_wall):
               "a time, `--threads 1`, on a shared 2-core machine)")
     md.append("")
     md.append("Definitions (from the first and last particle frames and `ruptures.csv`, "
-              "`tools/reproduction/crater.py`): **crater depth** = the largest drop of a lattice "
-              "column's top (a x a columns, top = highest particle top of the block, i.e. the "
-              "components over intact bonds that hold a fixed particle) below its initial top; "
-              "**crater volume** = the sum of those drops times a^2 (material displaced below "
-              "the original surface); **lip** = block material above the original top plane "
+              "`tools/reproduction/crater.py`): **crater depth** = the largest downward "
+              "displacement of an original top-layer particle within one projectile radius of "
+              "the impact point (the scene's own `crater_depth_m`); **column drop** = the drop of "
+              "a lattice column's top (a x a columns; what fills a column: the block, i.e. the "
+              "components over intact bonds that hold a fixed particle, and loose rubble below "
+              "the original top) below its initial top, deepest column; **crater volume** = the "
+              "sum of those drops times a^2, in lattice cells a^3 (material displaced below the "
+              "original surface); **lip** = block material above the original top plane "
               "(height and volume); **fragments** = detached components of >= 2 particles "
-              "(their particle counts), free particles apart; **back bulge** = the largest "
+              "(their particle counts), free particles apart, **ejected** = detached particles above the original top; **back bulge** = the largest "
               "downward displacement of a bottom-layer particle; **perforated** = a column of "
               "the block left empty; **rebound** = the projectile's final vertical velocity "
               "(positive: moving away).")
@@ -117,21 +125,24 @@ def report(res, walls, total_wall):
         for r in rows:
             m = r["m"]
             fr_ = m["fragments"]
-            t.append([f"{r['speed']}", m["broken"], m["crater_depth"] * 1e9,
-                      m["crater_volume"] / m["particle_volume"], m["lip_height"] * 1e9,
-                      m["lip_volume"] / m["particle_volume"], len(fr_),
+            t.append([f"{r['speed']}", m["broken"], nm(m["surface_drop"]),
+                      nm(m["crater_depth"]), round(m["crater_volume"] / m["particle_volume"], 1),
+                      nm(m["lip_height"]), round(m["lip_volume"] / m["particle_volume"], 1),
+                      len(fr_),
                       ", ".join(str(x) for x in fr_[:6]) + (" ..." if len(fr_) > 6 else ""),
-                      m["free_particles"], m["back_bulge"] * 1e9,
-                      "yes" if m["perforated"] else "no", m["penetration"] * 1e9,
-                      m["rebound"], "yes" if m["in_contact"] else "no", m["wall"]])
+                      m["free_particles"], m["ejected"], nm(m["back_bulge"]),
+                      "yes" if m["perforated"] else "no", nm(m["penetration"]),
+                      round(m["rebound"]), round(m["final_speed"]),
+                      "yes" if m["in_contact"] else "no", round(m["wall"])])
         md.append(md_table(["speed m/s", "broken bonds", "crater depth nm",
-                            "crater vol (cells)", "lip nm", "lip vol (cells)", "fragments",
-                            "sizes", "free", "back bulge nm", "perforated",
-                            "projectile penetration nm", "rebound vz m/s", "in contact at end",
+                            "deepest column drop nm", "crater vol (cells)", "lip nm",
+                            "lip vol (cells)", "fragments", "sizes", "free", "ejected",
+                            "back bulge nm", "perforated", "projectile penetration nm",
+                            "rebound vz m/s", "final speed m/s", "in contact at end",
                             "wall s"], t))
         md.append("")
         th = dict(rupture=threshold(rows, lambda r: r["m"]["broken"] > 0),
-                  crater=threshold(rows, lambda r: r["m"]["crater_depth"] >= 58e-9),
+                  crater=threshold(rows, lambda r: r["m"]["surface_drop"] >= 58e-9),
                   spall=threshold(rows, lambda r: len(r["m"]["fragments"]) > 0),
                   perforation=threshold(rows, lambda r: r["m"]["perforated"]))
         res_th[ang] = th
@@ -151,15 +162,17 @@ def report(res, walls, total_wall):
         v = [r["speed"] for r in rows]
         m = [r["m"] for r in rows]
         axs[0, 0].plot(v, [max(x["broken"], 0.5) for x in m], mk, label=f"{ang} deg")
-        axs[0, 1].plot(v, [x["crater_depth"] * 1e9 for x in m], mk, label=f"crater, {ang} deg")
-        axs[0, 1].plot(v, [x["lip_height"] * 1e9 for x in m], mk, alpha=0.5,
-                       label=f"lip, {ang} deg")
+        axs[0, 1].plot(v, [x["surface_drop"] * 1e9 for x in m], mk, label=f"crater, {ang} deg")
+        axs[0, 1].plot(v, [x["crater_volume"] / x["particle_volume"] for x in m], mk, alpha=0.5,
+                       label=f"crater volume (cells), {ang} deg")
+        axs[0, 1].plot(v, [x["lip_volume"] / x["particle_volume"] for x in m], mk[0] + ":",
+                       alpha=0.5, label=f"lip volume (cells), {ang} deg")
         axs[1, 0].plot(v, [sum(x["fragments"]) + x["free_particles"] for x in m], mk,
                        label=f"{ang} deg")
         axs[1, 1].plot(v, [x["rebound"] for x in m], mk, label=f"{ang} deg")
     axs[0, 0].set_yscale("log")
     axs[0, 0].set_ylabel("broken bonds")
-    axs[0, 1].set_ylabel("depth / height (nm)")
+    axs[0, 1].set_ylabel("crater depth (nm) / volume (cells)")
     axs[1, 0].set_ylabel("detached particles")
     axs[1, 1].set_ylabel("projectile final vz (m/s)")
     for ax in axs.flat:
@@ -184,8 +197,49 @@ def report(res, walls, total_wall):
     md.append("## Cross-sections\n\nThe lattice plane through the impact point (x-z), at the end "
               "of the run (particles to scale, coloured by their broken bonds; dashed: the "
               "original top; blue: the projectile).\n\n![sections](impact/sections.png)\n")
-    md.append("%READING%\n")
+    md.append(reading(res))
     return "\n".join(md) + "\n"
+
+
+def reading(res):
+    """What the sweep shows against the thesis (4.1.5), from the numbers above."""
+    def at(v, a):
+        return res[f"v{v}_a{a}"]["m"] if f"v{v}_a{a}" in res else None
+    top = max(SPEEDS)
+    m90, m45 = at(top, 90), at(top, 45)
+    th = res_th.get(90, {})
+    out = ["## Reading\n"]
+    if m90 is None:
+        return ""
+    out.append(
+        f"- Damage grows steeply with speed: broken bonds rise from the first few at "
+        f"{th.get('rupture', (None, None))[1]} m/s to {m90['broken']} at {top} m/s head-on "
+        f"({m45['broken'] if m45 else '—'} at 45 degrees, whose normal speed component is "
+        f"0.71 times the speed). Below the rupture threshold the projectile rebounds "
+        f"elastically (final speed {round(at(50, 90)['final_speed'])} m/s from 50 m/s).")
+    out.append(
+        f"- Thesis 4.1.5 (Figs. 4.5, 4.12, 4.13) reports a depression around the impact point, a "
+        f"crater with a lip of evacuated material, crack propagation and spalled groups of "
+        f"particles, and one complete penetration. Here: a crater with a lip from "
+        f"{th.get('crater', (None, None))[1]} m/s (at {top} m/s head-on: crater depth "
+        f"{nm(m90['surface_drop']):g} nm, {m90['crater_volume'] / m90['particle_volume']:.0f} "
+        f"cells displaced below the surface, lip {nm(m90['lip_height']):g} nm high, "
+        f"{m90['lip_volume'] / m90['particle_volume']:.0f} cells above it), detached groups "
+        f"from {th.get('spall', (None, None))[1]} m/s (at {top} m/s: {len(m90['fragments'])} "
+        f"groups of {min(m90['fragments'], default=0)}-{max(m90['fragments'], default=0)} "
+        f"particles and {m90['free_particles']} single particles, all from the impacted face; "
+        f"the back face does not move: bulge {nm(m90['back_bulge']):g} nm). The thesis's "
+        f"reproduced features: crater, lip, spalled groups. Not reproduced: complete "
+        f"penetration; up to {top} m/s the projectile (radius 406 nm, 1.6 um block) reaches "
+        f"{nm(m90['penetration']):g} nm and rebounds at {round(m90['rebound'])} m/s. The "
+        f"projectile here is scaled to the box (the thesis's is 1/4 inch); whether a larger "
+        f"projectile or a thinner block perforates was not run.")
+    out.append(
+        "- The spalled groups are small (2-5 particles) at every speed: bonds break particle by "
+        "particle, and random deletion keeps a connected network (thesis 6.3.1); larger "
+        "spalled groups would need weaker interfaces (the thesis's proposed splat "
+        "microstructures, 7.1).")
+    return "\n".join(out) + "\n"
 
 
 res_th = {}
@@ -216,8 +270,6 @@ def main():
         res[name] = dict(speed=c["speed"], angle=c["angle"], dir=d, rup=rup, m=measure(d))
     text = report(res, walls, total)
     facts = {str(a): th for a, th in res_th.items()}
-    reading = os.path.join(DOCS, "impact_reading.md")
-    text = text.replace("%READING%", open(reading).read() if os.path.exists(reading) else "")
     open(os.path.join(DOCS, "impact.md"), "w").write(text)
     json.dump(dict(thresholds=facts, runs={k: {kk: vv for kk, vv in r["m"].items()}
                                            for k, r in res.items()}),

@@ -158,15 +158,13 @@ def measure(run_dir):
 
 
 def monitor(s):
-    """The engine's own Hertz validity monitor in summary.json, if the binary has one:
-    (indenter-particle, particle-particle) largest overlap / R*."""
+    """The engine's own Hertz validity monitor in summary.json (`hertz_validity`, binaries from
+    its introduction on): (tool-particle, particle-particle) largest overlap / R*."""
     h = s.get("hertz_validity")
     if not isinstance(h, dict):
         return None
-    try:
-        ind = next(v for k, v in h.items() if "indenter" in k or "projectile" in k)
-        pp = next(v for k, v in h.items() if k.startswith("particle"))
-        get = lambda v: float(v["max_overlap_over_R"] if isinstance(v, dict) else v)  # noqa
-        return get(ind), get(pp)
-    except (StopIteration, KeyError, TypeError, ValueError):
-        return None
+
+    def ratio(k):
+        v = h.get(k)
+        return float(v["overlap_over_r_star"]) if isinstance(v, dict) else 0.0
+    return ratio("max_tool_particle"), ratio("max_particle_particle")

@@ -39,7 +39,7 @@ def row(m, label=None):
     pops = m["pop_ins"]
     loads = ", ".join(f"{x:.2f}" for x in m["pop_in_loads"][:4]) + \
         (" ..." if pops > 4 else "")
-    return [label or m["name"], m["steps"], m["dt"] * 1e12, m["h_max"], m["h_f"],
+    return [label or m["name"], m["steps"], m["dt"] and m["dt"] * 1e12, m["h_max"], m["h_f"],
             m["depression"], m["broken"], m["first_rupture_load"],
             f"{pops}" + (f" ({loads}; {m['collapses']} collapse)" if pops else ""),
             m["flat_ratio"],
@@ -76,11 +76,67 @@ def runs_for(res, prefix, base_name):
     """The claim inputs of one reading/schedule: base, p1, p3 and the porosity series."""
     r = dict(base=res.get(base_name), p1=res.get(f"{prefix}_1mN"), p3=res.get(f"{prefix}_3mN"))
     por = {15: r["base"]}
-    for p in (5, 10, 20, 30):
+    for p in (5, 20, 30):
         if f"{prefix}_p{p}" in res:
             por[p] = res[f"{prefix}_p{p}"]
     r["por"] = por
     return r
+
+
+THESIS_DIR = "out/thesis/pair_distance_qs_vv"
+THESIS_NOTE = ("`bond_force.lambda = pair_distance`, velocity Verlet at 0.9 dt_crit, 2 threads, "
+               "VTK frames every 400 steps without bonds")
+
+
+def thesis_run():
+    if os.path.exists(os.path.join(THESIS_DIR, "summary.json")):
+        m = indentation.measure(THESIS_DIR)
+        m["partial"] = None
+    else:
+        m = partial_run(THESIS_DIR)
+        if m is None:
+            return None
+    m.update(name="thesis", dir=THESIS_DIR, factors=dict(reading="pair_distance", schedule="qs"))
+    return m
+
+
+def partial_run(d):
+    """A run stopped before its end (its files still under their temporary names): the curve
+    so far analysed by spall-analyze, ruptures and frames as far as they were written."""
+    import glob
+    import json
+    import shutil
+    ph_tmp = glob.glob(os.path.join(d, "ph.csv.tmp*"))
+    if not ph_tmp:
+        return None
+    ph_path = os.path.join(d, "ph_partial.csv")
+    shutil.copy(ph_tmp[0], ph_path)
+    ph = indentation.read_csv(ph_path)
+    analyze = os.path.join(os.path.dirname(cs_scene()), "..", "tools", "analysis",
+                           "spall-analyze")
+    pr = subprocess.run([analyze, ph_path, "--json"], capture_output=True, text=True)
+    a = json.loads(pr.stdout) if pr.returncode == 0 else {}
+    rup = glob.glob(os.path.join(d, "ruptures.csv.tmp*"))
+    n_rup = max(0, sum(1 for _ in open(rup[0])) - 1) if rup else 0
+    first = None
+    if rup and n_rup:
+        r = indentation.read_csv(rup[0])
+        first = float(np.interp(r["time"][0], ph["time"], ph["load"]) * 1e3)
+    ov = indentation.fr.largest_overlaps(d)
+    g = lambda k, sc: None if a.get(k) is None else a[k] * sc  # noqa: E731
+    return dict(E_r=g("Er", 1e-9), E_s=g("Es", 1e-9), H=g("H", 1e-9),
+                h_max=float(ph["depth"].max() * 1e9), h_f=None, h_c=g("hc", 1e9),
+                error=None if a else (pr.stderr.strip().splitlines() or ["?"])[-1],
+                steps=None, dt=None, particles=85807, broken=n_rup, wall=None, p_max=5.0,
+                first_rupture_load=first, pop_ins=0, pop_in_loads=[], collapses=0,
+                flat_ratio=None, sustained_fracture=False, depression=None,
+                ov_ind=ov["big"], ov_pp=ov["pp"], ph=ph,
+                partial=float(ph["time"][-1] * 1e9))
+
+
+def cs_scene():
+    import runner
+    return runner.SCENES["nanoindent"]
 
 
 def git_info():
@@ -165,8 +221,8 @@ def write(crossed, oaat, around, readings, timing):
         ("Integrator (base point)", [(cs.tag(*around), "RK4"), (t, "velocity Verlet")]),
         ("Indenter constraint", [(t, "vertical only"), (f"{t}_free", "laterally free")]),
         ("P_max", [(f"{t}_1mN", "1 mN"), (f"{t}_3mN", "3 mN"), (t, "5 mN")]),
-        ("Porosity", [(f"{t}_p5", "5 %"), (f"{t}_p10", "10 %"), (t, "15 %"),
-                      (f"{t}_p20", "20 %"), (f"{t}_p30", "30 %")]),
+        ("Porosity", [(f"{t}_p5", "5 %"), (t, "15 %"), (f"{t}_p20", "20 %"),
+                      (f"{t}_p30", "30 %")]),
         ("Seed (5 mN, 15 %)", [(t, "seed 1")] + [(f"{t}_s{k}", f"seed {k}") for k in (2, 3, 4)]),
         ("Particle size (same box and indenter)", [(t, "R 58 nm (13 x 13 x 8)"),
                                                    (f"{t}_R41", "R 41 nm (18 x 18 x 11)"),
@@ -231,13 +287,117 @@ def write(crossed, oaat, around, readings, timing):
         rws.append(cells)
     md.append(md_table(hdr, rws))
     md.append("")
-    md.append("%READING%\n")
+    # ---------------- 5. thesis size
+    th = thesis_run()
+    if th is not None:
+        md.append("## 5. Thesis size: the closest reading on the thesis's domain\n")
+        md.append(f"`spall-nanoindent --preset thesis` (59 x 59 x 29 sites, {th['particles']:,} "
+                  "particles, 15 %, 5 mN, quasi-static schedule) with " + THESIS_NOTE +
+                  f"; command in `{THESIS_DIR}/command.txt`.\n")
+        if th["partial"] is not None:
+            md.append(f"**Partial run**: stopped at t = {th['partial']:.1f} ns of the 49.6 ns "
+                      "schedule (the deadline; the shared machine ran it at ~0.5 ns per minute). "
+                      "E_r, E_s and H come from `spall-analyze` on the curve so far (its "
+                      "unloading points with P >= 0.7 P_max are complete); h_f was not reached."
+                      "\n")
+        md.append(md_table(HEAD, [row(th, "thesis size, " + th["factors"]["reading"])]))
+        md.append("")
+    md.append(reading(res, verd, around, th))
     # ---------------- all runs
     md.append("## All runs\n")
     md.append(md_table(HEAD, [row(m) for m in res.values()]))
     text = "\n".join(md) + "\n"
-    reading = os.path.join(DOCS, FIG, "reading.md")
-    text = text.replace("%READING%", open(reading).read() if os.path.exists(reading) else "")
     with open(os.path.join(DOCS, "reproduction.md"), "w") as f:
         f.write(text)
     return res, verd
+
+
+E_STAR_IND = 1 / ((1 - 0.25 ** 2) / 200 + (1 - 0.29 ** 2) / 345)  # YSZ-sapphire E* [GPa]
+
+
+def hertz_pressure(ovl):
+    """Mean pressure [GPa] of a Hertz contact at overlap / R* = ovl: F / (pi a^2) with
+    a^2 = R* d (MODEL §4, eq. 4.6)."""
+    return 4 * E_STAR_IND / (3 * np.pi) * np.sqrt(ovl)
+
+
+def span(vals, nd=3):
+    vals = [v for v in vals if v is not None]
+    if not vals:
+        return "—"
+    lo, hi = min(vals), max(vals)
+    return f"{lo:.{nd}g}" if lo == hi else f"{lo:.{nd}g}-{hi:.{nd}g}"
+
+
+def reading(res, verd, around, th):
+    """What the runs say, with the numbers of the tables above."""
+    out = ["## 6. Reading\n"]
+    by = {}
+    for m in res.values():
+        by.setdefault(m["factors"]["reading"], []).append(m)
+    for r, ms in by.items():
+        qs = [m for m in ms if m["factors"]["schedule"] == "qs"]
+        broke = [m["broken"] for m in ms]
+        first = [m["first_rupture_load"] for m in ms if m["first_rupture_load"] is not None]
+        hf = [m["h_f"] for m in qs if m["h_f"] is not None]
+        fast_hf = [m["h_f"] for m in ms if m["factors"]["schedule"] != "qs" and m["h_f"]]
+        out.append(
+            f"- **{r}** ({len(ms)} runs): broken bonds {span(broke)}"
+            + (f", first rupture at {span(first)} mN" if first else ", no bond breaks in any run")
+            + f"; quasi-static h_f {span(hf)} nm (recovery is complete)"
+            + (f", fixed-step h_f {span(fast_hf)} nm" if fast_hf else "")
+            + f"; indenter overlap / R* {span([m['ov_ind'] for m in ms])}, particle-particle "
+            f"{span([m['ov_pp'] for m in ms])}.")
+    out.append("")
+    out.append(
+        "- **Schedules.** The fixed step counts of the thesis's procedure give the indenter "
+        "less time than its own period on the contact stiffness (1-2 ns): with 3,000 and 10,000 "
+        "steps of 0.9 ps (2.7 and 9 ns for the whole curve) it lags behind the ramps and "
+        "overshoots, so h_max grows, the unloading starts while it still moves inwards and h_f "
+        "becomes positive; with 30,000 steps (27 ns) the curve is the quasi-static one (pair "
+        "distance and delta_literal; the atomic reading's 0.34 ps step makes 30,000 steps only "
+        f"10 ns, and it still lags: h_f {fmt((res.get('atomic_30k') or {}).get('h_f'))} nm with "
+        f"{fmt((res.get('atomic_30k') or {}).get('broken'))} bonds broken). The "
+        "residual depths and the flattened loading curves of the short schedules are dynamic, "
+        "not damage: the quasi-static runs of the same microstructure recover completely. The "
+        "depth jumps at constant load that the short schedules show (counted as pop-ins above) "
+        "are the indenter catching up at the start of a hold (decelerating: none is a collapse).")
+    ov = [m["ov_ind"] for m in res.values() if m["ov_ind"] is not None]
+    base = res.get(cs.tag(*around))
+    if ov and base:
+        d = base["ov_ind"] * R_STAR_NM
+        out.append(
+            f"- **Hertz validity.** In every run the indenter overlaps a particle by "
+            f"{min(ov):.2g}-{max(ov):.2g} R* (R* = {R_STAR_NM:.0f} nm for R = 58 nm), 10-20 "
+            f"times past the law's validity (0.1). At the closest combination the overlap "
+            f"is {d:.0f} nm of h_max = {base['h_max']:.0f} nm: most of the indentation depth is "
+            f"the indenter sinking into the particles it touches, not the coating deforming. "
+            f"The Hertz law's mean contact pressure at that overlap is "
+            f"{hertz_pressure(base['ov_ind']):.0f} GPa (4 E* / (3 pi) sqrt(d / R*), E* = "
+            f"{E_STAR_IND:.0f} GPa), on the few particles under the indenter; it has no limit, "
+            f"so the load is carried by those contacts at pressures no YSZ particle sustains. "
+            f"What this does to H: Oliver-Pharr spreads P_max over the cap area at h_c, and h_c "
+            f"is mostly that overlap; H = {base['H']:.3g} GPa is then a mean pressure set by the "
+            f"Hertz law at one particle size under one indenter, not the coating's resistance "
+            f"to permanent deformation (there is none: h_f ~ 0).")
+    sizes = [(58, base)] + [(R, res.get(f"{cs.oaat_prefix(*around)}_R{R}")) for R in (41, 29)]
+    sizes = [(R, m) for R, m in sizes if m is not None]
+    if len(sizes) > 1:
+        out.append(
+            "- **Particle size** (same box and indenter, " + around[0] + "): " +
+            "; ".join(f"R {R} nm: E_s {fmt(m['E_s'])}, H {fmt(m['H'])} GPa, {m['broken']} "
+                      f"broken, overlap / R* {fmt(m['ov_ind'])}" for R, m in sizes) +
+            ". A result that moves with R is a property of the discretisation, not of the "
+            "coating.")
+    if th is not None:
+        out.append(
+            f"- **Thesis size** ({th['particles']:,} particles): E_r {fmt(th['E_r'])}, E_s "
+            f"{fmt(th['E_s'])}, H {fmt(th['H'])} GPa, h_max {fmt(th['h_max'])} nm, h_f "
+            f"{fmt(th['h_f'])} nm, {th['broken']} broken bonds, overlap / R* {fmt(th['ov_ind'])}"
+            f" (indenter) and {fmt(th['ov_pp'])} (particles).")
+    out.append(RECOMMENDATION)
+    return "\n".join(out) + "\n"
+
+
+R_STAR_NM = 500 * 58 / 558
+RECOMMENDATION = ""

@@ -13,7 +13,7 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-BUILD = os.path.join(ROOT, "build", "release")
+BUILD = os.environ.get("SPALL_BUILD", os.path.join(ROOT, "build", "release"))
 SCENES = {"nanoindent": os.path.join(BUILD, "scenes", "spall-nanoindent"),
           "impact": os.path.join(BUILD, "scenes", "spall-impact")}
 

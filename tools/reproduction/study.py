@@ -33,11 +33,19 @@ def available_readings():
     return tuple(r for r in cases.READINGS if r == "pair_distance" or r in line)
 
 
+TIE = 1.05  # distances within 5 % are a tie (below the seed scatter of H, docs/validation.md)
+
+
 def closest(results, crossed):
-    """The crossed combination whose E_s and H lie closest to Table 6.1 (log distance)."""
+    """The crossed combination whose E_s and H lie closest to Table 6.1 (log distance); on a
+    tie the quasi-static schedule (the physical default) is preferred."""
     import claims
-    best = min(crossed, key=lambda n: claims.table_distance(results.get(n)))
-    f = crossed[best]["factors"]
+    d = {n: claims.table_distance(results.get(n)) for n in crossed}
+    best = min(d.values())
+    tied = [n for n in crossed if d[n] <= TIE * best]
+    qs = [n for n in tied if crossed[n]["factors"]["schedule"] == "qs"]
+    pick = min(qs or tied, key=d.get)
+    f = crossed[pick]["factors"]
     return f["reading"], f["schedule"]
 
 
