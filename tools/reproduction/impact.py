@@ -22,7 +22,7 @@ import numpy as np  # noqa: E402
 import crater  # noqa: E402
 import runner  # noqa: E402
 from indentation import read_csv  # noqa: E402
-from mdtable import fmt, md_table  # noqa: E402
+from mdtable import md_table  # noqa: E402
 
 OUT = "out/impact_study"
 DOCS = "docs"

@@ -45,10 +45,19 @@ def read_csv(path):
     return cols
 
 
-def hold_ends(ph, sets):
+def schedule_times(sets, dt):
+    """(ramp, hold, hold at P_max) [s] of the load schedule, given in times or (the thesis's
+    procedure, indenter_load.schedule = steps) in steps of dt."""
+    if sets.get("indenter_load.schedule") == "steps":
+        return tuple(float(sets[f"indenter_load.{k}"]) * dt
+                     for k in ("ramp_steps", "hold_steps", "max_hold_steps"))
+    return tuple(float(sets[f"indenter_load.{k}"]) for k in ("ramp_time", "hold_time",
+                                                             "max_hold_time"))
+
+
+def hold_ends(ph, sets, dt):
     """(time, load, depth) at the end of each loading hold (the quasi-static points)."""
-    r, h, m = (float(sets[f"indenter_load.{k}"]) for k in ("ramp_time", "hold_time",
-                                                           "max_hold_time"))
+    r, h, m = schedule_times(sets, dt)
     n = int(sets["indenter_load.increments"])
     out = []
     for k in range(1, n + 1):
@@ -113,7 +122,7 @@ def measure(run_dir):
     ph = read_csv(os.path.join(run_dir, "ph.csv"))
     rup = read_csv(os.path.join(run_dir, "ruptures.csv"))
     p_max = float(sets["indenter_load.p_max"])
-    ends = hold_ends(ph, sets)
+    ends = hold_ends(ph, sets, float(s["dt_s"]))
     t_unload = ends[-1][0] if ends else ph["time"][-1]
     g = lambda k, sc=1.0: None if s.get(k) is None else float(s[k]) * sc  # noqa: E731
     m = dict(E_r=g("E_r_Pa", 1e-9), E_s=g("E_s_Pa", 1e-9), H=g("H_Pa", 1e-9),
@@ -139,7 +148,7 @@ def measure(run_dir):
             m["flat_ratio"] = ((P4 - P3) / (h4 - h3)) / ((P3 - P2) / (h3 - h2))
     m["sustained_fracture"] = m["flat_ratio"] is not None and m["flat_ratio"] < FLAT
     if len(ends) >= 2:  # depth gained during the hold at P_max, and the bonds broken then
-        t_top = ends[-1][0] - float(sets["indenter_load.max_hold_time"])
+        t_top = ends[-1][0] - schedule_times(sets, float(s["dt_s"]))[2]
         m["hold_creep"] = (ends[-1][2] - float(np.interp(t_top, ph["time"], ph["depth"]))) * 1e9
         m["hold_bonds"] = int(np.sum((rup.get("time", np.array([])) > t_top)
                                      & (rup.get("time", np.array([])) <= ends[-1][0])))

@@ -12,11 +12,9 @@ unless --around names it, e.g. pair_distance:qs). Runs already done (summary.jso
 reused unless --no-reuse. Every run lies in out/reproduction/<case>/ with command.txt.
 """
 import argparse
-import json
 import os
 import subprocess
 import sys
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cases  # noqa: E402
@@ -59,10 +57,7 @@ def main():
     args = ap.parse_args()
     os.chdir(runner.ROOT)
     os.makedirs(OUT, exist_ok=True)
-    timing_path = os.path.join(OUT, "timing.json")
-    timing = json.load(open(timing_path)) if os.path.exists(timing_path) else {}
     readings = available_readings()
-    t0 = time.time()
     crossed = cases.crossed(OUT, readings)
     if not args.report_only:
         print(f"crossed block: {len(crossed)} runs", flush=True)
@@ -80,13 +75,8 @@ def main():
     if args.phase == "all" and not args.report_only:
         print(f"one factor at a time around {around}: {len(oaat)} runs", flush=True)
         runner.run_all("nanoindent", oaat, args.jobs, reuse=not args.no_reuse)
-    if not args.report_only:
-        timing.setdefault("invocations", []).append(
-            dict(start=time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime(t0)),
-                 wall_s=time.time() - t0, phase=args.phase))
-        json.dump(timing, open(timing_path, "w"), indent=1)
     if args.phase == "all":
-        report.write(crossed, oaat, around, readings, timing)
+        report.write(crossed, oaat, around, readings)
 
 
 if __name__ == "__main__":
