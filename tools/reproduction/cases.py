@@ -19,7 +19,7 @@ BOX = (13 * A0, 13 * A0, 8 * A0)
 QS = dict(increments=4, unload=8, ramp=1.6e-9, hold=2.4e-9, max_hold=4e-9)
 QS_DURATION = 4 * 1.6e-9 + 3 * 2.4e-9 + 4e-9 + 8 * (1.6e-9 + 2.4e-9)  # 49.6 ns
 
-# The thesis's procedure (MODEL §9, thesis 6.2.1 and 4.3): a fixed number of steps whatever
+# The thesis's procedure (model §9, thesis 6.2.1 and 4.3): a fixed number of steps whatever
 # P_max, with dt below 1e-12 s: here dt = 0.9 ps, or 0.9 dt_crit where that is smaller (the
 # atomic reading: 0.34 ps). The same increments as the default schedule, compressed or stretched
 # to the step count.
@@ -35,7 +35,7 @@ BASE = dict(reading="pair_distance", schedule="qs", p_max=5e-3, porosity=0.15, s
 
 
 def integrator(reading):
-    """RK4 (MODEL §6), except for the atomic reading, whose ~200 times stiffer bonds need ~15
+    """RK4 (model §6), except for the atomic reading, whose ~200 times stiffer bonds need ~15
     times more steps: velocity Verlet at 0.9 dt_crit there, a quarter of RK4's cost per step,
     which gave the same E_r and H as RK4 on the default preset (220.5 vs 220.4 GPa, 20.8 vs
     20.8 GPa; scenes/presets/nanoindentation_thesis.ini)."""

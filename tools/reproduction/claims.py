@@ -1,4 +1,4 @@
-"""The thesis's nanoindentation claims (MODEL §11, restated in docs/model.md) and the verdict
+"""The thesis's nanoindentation claims (model §11) and the verdict
 of one set of runs on each: reproduced, or missed by how much.
 
 A claim is judged on the runs of one reading and schedule: `base` (5 mN, 15 %, seed 1),
@@ -119,9 +119,17 @@ def table_claim(por):
     txt = (f"porosity {', '.join(f'{p:g}' for p, _ in pts)} %: E_s {min(E):.3g}-{max(E):.3g} "
            f"GPa, H {min(H):.3g}-{max(H):.3g} GPa")
     if not inside:
-        txt += (f"; x{min(E) / E_RANGE[0]:.2g}-{max(E) / E_RANGE[1]:.2g} of E's ends, "
-                f"x{min(H) / H_RANGE[0]:.2g}-{max(H) / H_RANGE[1]:.2g} of H's")
+        rE = [ratio_to_range(x, E_RANGE) for x in E]
+        rH = [ratio_to_range(x, H_RANGE) for x in H]
+        txt += (f"; {min(rE):.2g}-{max(rE):.2g} times the nearest end of the table's E range, "
+                f"{min(rH):.2g}-{max(rH):.2g} times its H range's")
     return txt, inside
+
+
+def ratio_to_range(x, rng):
+    """x over the nearest end of the range (1 inside it)."""
+    lo, hi = rng
+    return x / hi if x > hi else (x / lo if x < lo else 1.0)
 
 
 CLAIMS = (

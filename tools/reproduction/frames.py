@@ -1,5 +1,5 @@
 """Particle frames of a run (the VTK recorder's .vtp files) as numpy arrays, and the Hertz
-validity measure computed from them (MODEL §4: the largest overlap / R* per contact class)."""
+validity measure computed from them (model §4: the largest overlap / R* per contact class)."""
 import glob
 import os
 import re

@@ -43,7 +43,8 @@ def params(out, speed, angle, reading="pair_distance"):
                         "velocity_verlet "
                         "rupture_log energy_tracker impact_recorder spall_detector vtk_recorder",
         "boundary_conditions.fix": "sides", "local_damper.groups": "particle",
-        "local_damper.alpha": 0.7, "bond_force.lambda": reading, "velocity_verlet.dt_safety": 0.5,
+        "local_damper.alpha": 0.7, "bond_force.lambda": reading,
+        "velocity_verlet.dt_safety": 0.5,
         "vtk_recorder.interval": 10 ** 9, "vtk_recorder.bonds": "none",
         "spall_detector.interval": 500, "impact_recorder.interval": 50,
     }
@@ -113,7 +114,8 @@ def report(res, walls, total_wall):
               "sum of those drops times a^2, in lattice cells a^3 (material displaced below the "
               "original surface); **lip** = block material above the original top plane "
               "(height and volume); **fragments** = detached components of >= 2 particles "
-              "(their particle counts), free particles apart, **ejected** = detached particles above the original top; **back bulge** = the largest "
+              "(their particle counts), free particles apart, **ejected** = detached particles "
+              "above the original top; **back bulge** = the largest "
               "downward displacement of a bottom-layer particle; **perforated** = a column of "
               "the block left empty; **rebound** = the projectile's final vertical velocity "
               "(positive: moving away).")

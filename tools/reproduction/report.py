@@ -209,7 +209,7 @@ def write(crossed, oaat, around, readings):
         "- **h_f**: depth where the indenter loses contact on unloading; **residual**: the "
         "largest downward displacement of an original top-layer particle within 2 lattice "
         "spacings of the axis in the last frame.",
-        "- **ovl/R***: the largest overlap / R* (MODEL §4 validity: << 0.1) of the indenter "
+        "- **ovl/R***: the largest overlap / R* (model §4 validity: << 0.1) of the indenter "
         "on a particle (ind) and between particles (pp), over the run's 40 particle frames "
         "(the engine's own monitor where the binary has one).",
         "",
@@ -267,7 +267,8 @@ def write(crossed, oaat, around, readings):
             H = [m["H"] for m, _ in present if m["H"] is not None]
             B = [m["broken"] for m, _ in present]
             if len(E) > 1:
-                md.append(f"Over {len(present)} seeds: E_s {np.mean(E):.3g} ± {np.std(E, ddof=1):.2g}"
+                md.append(f"Over {len(present)} seeds: E_s {np.mean(E):.3g} ± "
+                          f"{np.std(E, ddof=1):.2g}"
                           f" GPa, H {np.mean(H):.3g} ± {np.std(H, ddof=1):.2g} GPa (mean ± std), "
                           f"broken bonds {min(B)}-{max(B)}.\n")
         figs.append((title, present))
@@ -352,7 +353,7 @@ E_STAR_IND = 1 / ((1 - 0.25 ** 2) / 200 + (1 - 0.29 ** 2) / 345)  # YSZ-sapphire
 
 def hertz_pressure(ovl):
     """Mean pressure [GPa] of a Hertz contact at overlap / R* = ovl: F / (pi a^2) with
-    a^2 = R* d (MODEL §4, eq. 4.6)."""
+    a^2 = R* d (model §4, eq. 4.6)."""
     return 4 * E_STAR_IND / (3 * np.pi) * np.sqrt(ovl)
 
 
@@ -404,7 +405,8 @@ def reading(res, verd, around, th):
         out.append(
             f"- **Hertz validity.** In every run the indenter overlaps a particle by "
             f"{min(ov):.2g}-{max(ov):.2g} R* (R* = {R_STAR_NM:.0f} nm for R = 58 nm), "
-            f"{min(ov) / 0.1:.0f}-{max(ov) / 0.1:.0f} times the law's validity limit (0.1). At the closest combination the overlap "
+            f"{min(ov) / 0.1:.0f}-{max(ov) / 0.1:.0f} times the law's validity limit (0.1). "
+            f"At the closest combination the overlap "
             f"is {d:.0f} nm of h_max = {base['h_max']:.0f} nm: most of the indentation depth is "
             f"the indenter sinking into the particles it touches, not the coating deforming. "
             f"The Hertz law's mean contact pressure at that overlap is "
@@ -431,6 +433,14 @@ def reading(res, verd, around, th):
                 for R, m in sizes if m["sustained_fracture"]) +
             "A result that moves with R is a property of the discretisation, not of the "
             "coating: here it moves by more than any other factor (one seed per size).")
+    gave = [m for m in res.values() if m["sustained_fracture"] and m["factors"]["schedule"] == "qs"]
+    if gave:
+        out.append(
+            "- **Where the block gives way** (quasi-static, the curve flattens at 5 mN, "
+            "Oliver-Pharr refuses it): " + "; ".join(
+                f"{m['name']} (h_max {m['h_max']:.0f} nm, {m['broken']} bonds)" for m in gave) +
+            ". Only these runs show the thesis's sustained fracture near 5 mN; the base "
+            "microstructure at 15 % with R = 58 nm does not, nor do its 3 other seeds.")
     if th is not None:
         out.append(
             f"- **Thesis size** ({th['particles']:,} particles): E_r {fmt(th['E_r'])}, E_s "
@@ -442,7 +452,7 @@ def reading(res, verd, around, th):
 
 
 R_STAR_NM = 500 * 58 / 558
-RECOMMENDATION = """- **Recommendation on the contact (the remedy is the physics engineer's call).** No
+RECOMMENDATION = """- **Recommendation on the contact.** No
   bond reading and no schedule brings the indenter contact inside Hertz's validity, so the
   reading cannot be chosen by agreement with Table 6.1: the pair-distance reading is closest
   (and the only one that breaks bonds and shows the thesis's trends), but its E_s and H are
@@ -454,5 +464,6 @@ RECOMMENDATION = """- **Recommendation on the contact (the remedy is the physics
   spheres), so refinement alone does not restore Hertz's validity either; what it changes is
   how many particles share the load. The overlap is a property of the 500 nm indenter on a
   lattice of spheres with frictionless Hertz contacts; a contact through which a particle can
-  crush or fragment would be the physical fix, and the model has none. Until then, H from these runs is a contact-law number and should be reported
+  crush or fragment would be the physical fix, and the model has none. Until then, H from these
+  runs is a contact-law number and should be reported
   with its overlap / R*."""

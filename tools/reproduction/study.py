@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Reproduction study of the thesis's nanoindentation findings (MODEL §11 as docs/model.md
-restates it): runs the cases of cases.py and writes docs/reproduction.md.
+"""Reproduction study of the thesis's nanoindentation findings (docs/model.md section 11):
+runs the cases of cases.py and writes docs/reproduction.md.
 
 usage (from the repository root):
   /usr/bin/python3 tools/reproduction/study.py [--jobs 2] [--no-reuse] [--around READING:SCHED]
