@@ -20,11 +20,12 @@
 //   BM_HertzLaw      HertzLaw::addForces, one evaluation
 //   BM_Rk4Step       Scene::step: collider, bond_force, hertz_law, local_damper, rk4
 //   BM_VerletStep    the same list with velocity_verlet instead of rk4
-//   BM_Rk4StepBreak  the RK4 step of a block stretched isotropically so that u = 0.65 delta for
-//                    face bonds: all corner bonds (u = 1.13 delta), most edge bonds (0.92 delta
-//                    + noise) and a few face bonds exceed delta and break during the timed step
-//                    (the state, bond flags included, is restored before each iteration);
-//                    about 31 % of all bonds break per step. The stretched block has no Hertz
+//   BM_Rk4StepBreak  the RK4 step of a block stretched isotropically so that u = 0.8 delta_face
+//                    for face bonds; with the default pair_distance reading delta grows like
+//                    sqrt(b0), so corner bonds reach 0.8 3^(1/4) = 1.05 of their delta and all
+//                    break, edge bonds 0.95 of theirs (a few break with the noise), face bonds
+//                    none; the bonds break during the timed step (the state, bond flags
+//                    included, is restored before each iteration). The stretched block has no Hertz
 //                    overlaps (its candidate pairs are still evaluated).
 // BM_Rk4Step restores its state before each iteration too, so the two RK4 cases are measured the
 // same way. Each size/thread case runs 3 repetitions (aggregates: mean, median, stddev, cv, min).
@@ -56,11 +57,11 @@ namespace {
 using namespace spall;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kRadius = 58e-9;      // particle radius [m]
-constexpr double kPorosity = 0.15;     // fraction of deleted lattice sites
-constexpr double kNoise = 0.05;        // displacement amplitude per component, in units of delta
-constexpr double kSpeed = 0.5;         // velocity amplitude per component [m/s]
-constexpr double kBreakStretch = 0.65; // isotropic stretch of the breaking case: u_face / delta
+constexpr double kRadius = 58e-9;     // particle radius [m]
+constexpr double kPorosity = 0.15;    // fraction of deleted lattice sites
+constexpr double kNoise = 0.05;       // displacement amplitude per component, in units of delta
+constexpr double kSpeed = 0.5;        // velocity amplitude per component [m/s]
+constexpr double kBreakStretch = 0.8; // isotropic stretch of the breaking case: u_face / delta
 
 enum class Kind { Rk4, Verlet, Break };
 
