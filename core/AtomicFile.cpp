@@ -3,7 +3,9 @@
 #include <cstdio>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <unistd.h>
+#include <vector>
 
 namespace spall {
 
@@ -64,6 +66,22 @@ void AtomicFile::commit() {
     throw ConfigError("failed to write '" + path_ + "' (disk full or not writable?)");
   done_ = true;
   noteCommitted(path_);
+}
+
+std::string AtomicFile::contents() {
+  out_.flush();
+  std::ifstream in(tmp_, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (!out_ || !in) throw ConfigError("cannot read back '" + tmp_ + "' for a checkpoint");
+  return ss.str();
+}
+
+void AtomicFile::replace(const std::string& text) {
+  out_.close();
+  out_.open(tmp_, std::ios::binary | std::ios::trunc);
+  out_ << text;
+  if (!out_) throw ConfigError("cannot write '" + tmp_ + "' (check the output directory)");
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content) {

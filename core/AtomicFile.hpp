@@ -16,6 +16,9 @@ public:
   ~AtomicFile(); // removes the temporary file if not committed
   std::ofstream& stream() { return out_; }
   void commit(); // throws ConfigError on I/O failure
+  // For checkpoints of files written during a run: what was written so far, and replacing it.
+  std::string contents();
+  void replace(const std::string& text);
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 

@@ -2,6 +2,7 @@
 # so plugins loaded at run time link against the same registry and types as the host.
 add_library(spall SHARED
   AtomicFile.cpp Bodies.cpp Bonds.cpp Config.cpp Csr.cpp CsvSeries.cpp Json.cpp MemoryBudget.cpp RunDirectory.cpp Microstructure.cpp Placement.cpp SceneFile.cpp Runner.cpp
+  Checkpoint.cpp Stability.cpp StateIO.cpp
   Parallel.cpp ParticleCsv.cpp Registry.cpp Rng.cpp Scene.cpp Types.cpp)
 add_library(spall::spall ALIAS spall)
 target_include_directories(spall PUBLIC

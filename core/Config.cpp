@@ -105,6 +105,12 @@ void Config::merge(const Config& other) {
   for (const auto& [k, e] : other.entries_) entries_[k] = Entry{e.value, e.origin};
 }
 
+std::vector<std::pair<std::string, std::string>> Config::given() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [k, e] : entries_) out.emplace_back(k, e.value);
+  return out;
+}
+
 bool Config::hasSection(const std::string& section) const {
   const auto it = entries_.lower_bound(section + ".");
   return it != entries_.end() && it->first.rfind(section + ".", 0) == 0;

@@ -35,6 +35,8 @@ public:
   void merge(const Config& other);
 
   bool has(const std::string& key) const { return entries_.count(key) != 0; }
+  // Every key given (file, preset, --set, ...) with its value: the input a checkpoint stores.
+  std::vector<std::pair<std::string, std::string>> given() const;
   bool hasSection(const std::string& section) const;
   // Section names that start with prefix, e.g. "material." -> {"material.0", ...}, sorted.
   std::vector<std::string> sectionsWithPrefix(const std::string& prefix) const;

@@ -21,6 +21,19 @@ void CsvSeries::row(const std::vector<double>& values) {
   if (++rows_ % 64 == 0) out.flush();
 }
 
+void write(StateWriter& w, const CsvSeries& c) {
+  w.put(static_cast<std::uint8_t>(c.isOpen()), c.rows_);
+  if (c.isOpen()) w.put(c.file_->contents());
+}
+
+void read(StateReader& r, CsvSeries& c) {
+  std::uint8_t open = 0;
+  r.get(open, c.rows_);
+  if (open != c.isOpen()) r.fail("a time series is open in one and closed in the other");
+  std::string text;
+  if (open) r.get(text), c.file_->replace(text);
+}
+
 void CsvSeries::close() {
   if (!file_) return;
   file_->commit();

@@ -3,6 +3,7 @@
 // file that close() renames into place, and that is removed if the run fails, so an interrupted
 // run never leaves a file that looks complete.
 #include "core/AtomicFile.hpp"
+#include "core/StateIO.hpp"
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,10 @@ public:
   bool isOpen() const { return file_ != nullptr; }
   void row(const std::vector<double>& values); // %.17g, flushed now and then
   void close();                                // throws ConfigError on I/O failure
+  // Checkpoint: the rows so far; restoring replaces the file's rows with them, so the series
+  // continues with no gap and no duplicate.
+  friend void write(StateWriter& w, const CsvSeries& c);
+  friend void read(StateReader& r, CsvSeries& c);
 
 private:
   std::unique_ptr<AtomicFile> file_;

@@ -12,6 +12,8 @@
 namespace spall {
 
 class Scene;
+class StateReader;
+class StateWriter;
 
 enum class Stage : int {
   BeforeForce = 0, // collider
@@ -51,6 +53,13 @@ public:
   virtual void reportEnergy(const Scene&, EnergyLedger&) const {}
   // Results to merge into summary.json (key -> JSON value text).
   virtual void reportSummary(const Scene&, std::map<std::string, std::string>&) const {}
+  // Checkpoint/restart (docs/checkpoint.md): every member that changes after setup (counters,
+  // accumulated work, controller state, output positions), so that a run resumed from a
+  // checkpoint continues bit for bit. On resume, restoreState runs after setup on a scene
+  // rebuilt from the same configuration. SPALL_ENGINE_STATE (core/StateIO.hpp) defines both from
+  // one member list. The default: no state.
+  virtual void saveState(StateWriter&) const {}
+  virtual void restoreState(StateReader&) {}
 
   const std::string& label() const { return label_; }
   void setLabel(std::string l) { label_ = std::move(l); }
@@ -73,6 +82,9 @@ public:
   // Adds an upper bound of this engine's stiffness to a Gershgorin row sum of M^-1/2 K M^-1/2
   // (units 1/s^2), used for the critical time step.
   virtual void addStiffness(const Scene&, std::vector<double>& /*rowSum*/) const {}
+  // Adds an upper bound of this engine's velocity dependence, |dF/dv| / m per body (units 1/s),
+  // e.g. c/m for a viscous drag F = -c v; it lowers the critical time step (core/Stability.hpp).
+  virtual void addDampingRate(const Scene&, std::vector<double>& /*rate*/) const {}
 };
 
 } // namespace spall

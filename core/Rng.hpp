@@ -15,7 +15,10 @@ public:
   double uniform();                     // uniform in [0, 1) with 53 random bits
   // Fisher-Yates shuffle of 0..n-1, drawing below(k+1) for k = n-1 down to 1.
   std::vector<std::uint32_t> permutation(std::uint32_t n);
-  const std::uint64_t* state() const { return s_; }
+  const std::uint64_t* state() const { return s_; } // 4 words
+  void restore(const std::uint64_t* state) {
+    for (int k = 0; k < 4; ++k) s_[k] = state[k];
+  }
 
 private:
   std::uint64_t s_[4];

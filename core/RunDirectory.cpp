@@ -60,10 +60,16 @@ void refuseFinishedRun(const std::string& dir, bool overwrite) {
                       "); pass --overwrite to replace it, or choose another run.output");
 }
 
-RunDirectory::RunDirectory(std::string dir, bool overwrite) : dir_(std::move(dir)) {
-  refuseFinishedRun(dir_, overwrite);
+RunDirectory::RunDirectory(std::string dir, bool overwrite, bool resume) : dir_(std::move(dir)) {
   const fs::path root(dir_);
   std::error_code ec;
+  if (resume) {
+    if (fs::exists(root / kCompletionMarker, ec) && !fs::remove(root / kCompletionMarker, ec))
+      throw ConfigError("cannot remove '" + (root / kCompletionMarker).string() +
+                        "' to resume the run: " + ec.message());
+    overwrite = false;
+  }
+  refuseFinishedRun(dir_, overwrite);
   created_ = !fs::exists(root, ec);
   fs::create_directories(root, ec);
   if (ec || !fs::is_directory(root))
@@ -86,6 +92,11 @@ RunDirectory::RunDirectory(std::string dir, bool overwrite) : dir_(std::move(dir
     if (owner > 0 && it->is_regular_file(ec) && !processAlive(owner)) fs::remove(it->path(), ec);
   }
   forgetCommittedFiles();
+  if (resume) // the files of the run so far (not this process's temporaries)
+    for (auto it = fs::recursive_directory_iterator(root, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+      if (it->is_regular_file(ec) && temporaryOwner(it->path().filename().string()) == 0)
+        noteCommitted(it->path().string());
 }
 
 void RunDirectory::discardIfNew() {

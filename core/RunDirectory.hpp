@@ -18,8 +18,10 @@ void refuseFinishedRun(const std::string& dir, bool overwrite);
 class RunDirectory {
 public:
   // Creates dir (remembering whether it existed), clears a finished run if overwrite, and
-  // removes temporary files left by processes that no longer exist.
-  RunDirectory(std::string dir, bool overwrite);
+  // removes temporary files left by processes that no longer exist. resume: dir holds the run
+  // being continued (--resume): its marker is removed (the run is unfinished again) and its files
+  // are kept and count as this run's.
+  RunDirectory(std::string dir, bool overwrite, bool resume = false);
   // After a failure before the first step: removes the directory if this run created it.
   void discardIfNew();
   // The files this process committed under the directory, relative to it (sorted).

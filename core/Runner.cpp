@@ -1,11 +1,14 @@
 #include "core/Runner.hpp"
 #include "core/AtomicFile.hpp"
+#include "core/Checkpoint.hpp"
 #include "core/Error.hpp"
 #include "core/Json.hpp"
+#include "core/Stability.hpp"
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <spall/Version.hpp>
 #include <unistd.h>
 
@@ -28,7 +31,8 @@ std::int64_t stepsFor(double duration, double dt) {
 } // namespace
 
 Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg)
-    : cfg_(cfg), progress_(opt.progress), overwrite_(opt.overwrite) {
+    : cfg_(cfg), progress_(opt.progress), overwrite_(opt.overwrite), resume_(opt.resume),
+      input_(opt.input.empty() ? cfg.given() : opt.input) {
   Params run(cfg, "run");
   const int threads =
       static_cast<int>(run.integer("threads", opt.threads, Range::closed(0, kMaxThreads),
@@ -44,6 +48,12 @@ Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg)
   if (cfg.has("run.duration"))
     duration_ = run.real("duration", 0, Range::positive(), "simulated time [s]; overrides steps");
   run.text("preset", "", "preset of the scene executable (set by --preset)");
+  checkpointInterval_ = run.integer("checkpoint_interval", 0, Range::nonNegative(),
+                                    "steps between checkpoints (0: none by step count)");
+  checkpointWall_ = run.real("checkpoint_wall", 1800, Range::nonNegative(),
+                             "wall-clock seconds between checkpoints (0: none by time); "
+                             "writing one never changes the results");
+  checkpointAtEnd_ = run.boolean("checkpoint", true, "write a checkpoint at the end of the run");
   progress_ = progress_ && run.boolean("progress", true, "progress line on a terminal");
   auto plugins = run.words("plugins", "", "plugin libraries to load (paths)");
   plugins.insert(plugins.end(), opt.plugins.begin(), opt.plugins.end());
@@ -53,11 +63,12 @@ Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg)
 }
 
 void Runner::execute() {
-  dir_.emplace(scene_.outputDir, overwrite_);
+  dir_.emplace(scene_.outputDir, overwrite_, !resume_.empty());
   const auto t0 = std::chrono::steady_clock::now();
   std::int64_t total = 0;
   try {
     scene_.setup();
+    if (!resume_.empty()) resume();
     total = duration_ ? stepsFor(*duration_, scene_.dt) : steps_;
   } catch (...) { // a setup error leaves no run directory behind
     scene_ = Scene();
@@ -66,9 +77,17 @@ void Runner::execute() {
   }
   const bool tty = progress_ && ::isatty(2);
   auto lastPrint = t0;
+  auto lastCheckpoint = t0;
   while (scene_.stepIndex < total && !scene_.stopRequested()) {
     scene_.step();
+    checkStability();
     const auto now = std::chrono::steady_clock::now();
+    if ((checkpointInterval_ > 0 && scene_.stepIndex % checkpointInterval_ == 0) ||
+        (checkpointWall_ > 0 &&
+         std::chrono::duration<double>(now - lastCheckpoint).count() > checkpointWall_)) {
+      writeCheckpointNow();
+      lastCheckpoint = now;
+    }
     if (tty && now - lastPrint > std::chrono::milliseconds(500)) {
       lastPrint = now;
       const double el = std::chrono::duration<double>(now - t0).count();
@@ -81,9 +100,89 @@ void Runner::execute() {
     }
   }
   if (tty) std::fprintf(stderr, "\n");
+  // Before finish: a run resumed from here continues without the rows finish() adds.
+  if (checkpointAtEnd_) writeCheckpointNow();
   scene_.finish();
   wall_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   writeFinalCsv(scene_, scene_.outputDir + "/final.csv");
+}
+
+// The guard runs after every step: a non-finite state or a kinetic-energy runaway ends the run
+// with one line before exploded coordinates reach the collider or the outputs. The throw unwinds
+// the scene, so no output is committed (time series are removed, no summary or final.csv).
+void Runner::checkStability() {
+  const Bodies& b = scene_.bodies;
+  std::optional<Index> body = firstNonFinite(b);
+  std::string what;
+  if (body) {
+    const Index k = *body;
+    what = !b.x[k].allFinite() ? "position" : !b.v[k].allFinite() ? "velocity" : "force";
+    what = "non-finite " + what + " of body " + std::to_string(b.id[k]);
+  } else if (runaway_.check(scene_.stepIndex, scene_.kineticEnergy())) {
+    Index fastest = 0; // the body with the largest kinetic energy
+    for (std::size_t k = 1; k < b.size(); ++k)
+      if (b.m[k] * b.v[k].squaredNorm() > b.m[fastest] * b.v[fastest].squaredNorm())
+        fastest = static_cast<Index>(k);
+    char buf[160];
+    std::snprintf(
+        buf, sizeof buf,
+        "kinetic energy grew %.3g-fold since step %lld (largest: body %lld, |v| %.4g m/s)",
+        runaway_.growth(), static_cast<long long>(runaway_.since()),
+        static_cast<long long>(b.id[fastest]), b.v[fastest].norm());
+    what = buf;
+  } else {
+    return;
+  }
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "unstable run stopped at step %lld (t = %.6g s): %s; dt = %.4g s, stable dt "
+                "estimate %.4g s at setup, %.4g s now; last good checkpoint: %s",
+                static_cast<long long>(scene_.stepIndex), scene_.time, what.c_str(), scene_.dt,
+                scene_.dtCritical, criticalTimeStep(scene_),
+                lastCheckpoint_.empty() ? "none" : lastCheckpoint_.c_str());
+  throw RunError(buf);
+}
+
+bool changeableOnResume(const std::string& key) {
+  static const std::set<std::string> keys{
+      "run.steps",  "run.duration",   "run.threads",         "run.progress",
+      "run.output", "run.checkpoint", "run.checkpoint_wall", "run.checkpoint_interval"};
+  return keys.count(key) != 0;
+}
+
+void Runner::writeCheckpointNow() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string path = scene_.outputDir + "/checkpoint.bin";
+  StateWriter runner;
+  runner.put(runaway_);
+  checkpointBytes_ = static_cast<std::int64_t>(
+      writeCheckpoint(path, scene_, input_, cfg_.effective(), runner.bytes()));
+  checkpointSeconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++checkpoints_;
+  lastCheckpoint_ = path + " (step " + std::to_string(scene_.stepIndex) + ")";
+}
+
+void Runner::resume() {
+  const Checkpoint ck = Checkpoint::read(resume_ + "/checkpoint.bin");
+  const auto& now = cfg_.effective();
+  std::set<std::string> keys;
+  for (const auto& [k, v] : ck.effective) keys.insert(k);
+  for (const auto& [k, v] : now) keys.insert(k);
+  for (const auto& k : keys) {
+    const auto a = ck.effective.find(k), b = now.find(k);
+    const std::string was = a == ck.effective.end() ? "(not set)" : a->second;
+    const std::string is = b == now.end() ? "(not set)" : b->second;
+    if (was != is && !changeableOnResume(k))
+      throw ConfigError("--resume: " + k + " = " + is + " differs from the checkpoint's " + was +
+                        " (a resumed run keeps its parameters; only run.steps, run.duration, "
+                        "run.threads and the checkpoint settings may change)");
+  }
+  ck.restore(scene_);
+  StateReader r(ck.runner.data(), ck.runner.size(), "checkpoint '" + ck.path + "', runner");
+  r.get(runaway_);
+  resumedFrom_ = scene_.stepIndex;
+  lastCheckpoint_ = ck.path + " (step " + std::to_string(scene_.stepIndex) + ")";
 }
 
 void writeFinalCsv(const Scene& s, const std::string& path) {
@@ -121,6 +220,10 @@ void Runner::writeSummary(const std::map<std::string, std::string>& extra) const
   if (dir_)
     for (const auto& f : dir_->files()) files.push_back(json::quote(f));
   out["files"] = json::array(files);
+  out["checkpoints"] = std::to_string(checkpoints_);
+  out["checkpoint_bytes"] = std::to_string(checkpointBytes_);
+  out["checkpoint_write_s"] = json::number(checkpointSeconds_);
+  if (resumedFrom_ >= 0) out["resumed_from_step"] = std::to_string(resumedFrom_);
   out["stop_reason"] = json::quote(scene_.stopRequested() ? scene_.stopReason() : "completed");
   for (const auto& e : scene_.engines()) e->reportSummary(scene_, out);
   for (const auto& [k, v] : extra) out[k] = v;

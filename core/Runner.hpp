@@ -7,6 +7,7 @@
 #include "core/Parallel.hpp"
 #include "core/RunDirectory.hpp"
 #include "core/SceneFile.hpp"
+#include "core/Stability.hpp"
 #include <functional>
 #include <map>
 #include <memory>
@@ -22,7 +23,15 @@ struct RunOptions {
   std::vector<std::string> plugins; // extra plugin libraries (--plugin)
   bool progress = true;             // progress line on a terminal
   bool overwrite = false;           // replace a finished run in run.output (--overwrite)
+  std::string resume;               // run directory to continue from its checkpoint (--resume)
+  // The configuration as given, before an executable derived keys from it (stored in the
+  // checkpoint, so a resumed run derives them again); empty: the configuration itself.
+  std::vector<std::pair<std::string, std::string>> input;
 };
+
+// Parameters a resumed run may change (how long, how fast, where); every other parameter must
+// equal the checkpoint's.
+bool changeableOnResume(const std::string& key);
 
 class Runner {
 public:
@@ -30,7 +39,8 @@ public:
   Scene& scene() { return scene_; }
   const BuildReport& build() const { return build_; }
   const std::string& outputDir() const { return scene_.outputDir; }
-  // setup, steps until run.steps / run.duration or a stop request, finish, final.csv.
+  // setup (and, with --resume, the checkpoint's state), steps until run.steps / run.duration or a
+  // stop request with checkpoints on the way, finish, final.csv.
   void execute();
   // summary.json: parameters, run facts, engine reports and `extra` (JSON values).
   void writeSummary(const std::map<std::string, std::string>& extra = {}) const;
@@ -39,6 +49,9 @@ public:
   std::function<std::string(const Scene&)> progressExtra;
 
 private:
+  void checkStability();
+  void writeCheckpointNow();
+  void resume();
   Config& cfg_;
   std::unique_ptr<ThreadLimit> threads_;
   Scene scene_;
@@ -50,6 +63,15 @@ private:
   bool overwrite_;
   std::optional<RunDirectory> dir_;
   double wall_ = 0;
+  std::string resume_; // run directory to continue, or empty
+  std::vector<std::pair<std::string, std::string>> input_;
+  std::int64_t checkpointInterval_ = 0;
+  double checkpointWall_ = 0;
+  bool checkpointAtEnd_ = true;
+  KineticRunaway runaway_;
+  std::string lastCheckpoint_; // path and step of the last checkpoint written, for the guard
+  std::int64_t checkpoints_ = 0, checkpointBytes_ = 0, resumedFrom_ = -1;
+  double checkpointSeconds_ = 0; // wall time spent writing checkpoints
 };
 
 void writeFinalCsv(const Scene& s, const std::string& path);

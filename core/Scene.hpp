@@ -24,6 +24,7 @@ public:
   std::int64_t stepIndex = 0; // completed steps
   double time = 0;            // [s]
   double dt = 0;              // [s], set by the integrator at setup
+  double dtCritical = 0;      // [s], the integrator's critical step estimate at setup
 
   void addEngine(std::unique_ptr<Engine> e);
   const std::vector<std::unique_ptr<Engine>>& engines() const { return engines_; }

@@ -13,6 +13,7 @@
 #include "core/Csr.hpp"
 #include "core/Engine.hpp"
 #include "core/Material.hpp"
+#include "core/StateIO.hpp"
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -75,6 +76,7 @@ public:
   const BondLaw& law(std::size_t bond) const { return laws_[lawOf_[bond]]; }
   std::size_t broken() const { return broken_; }
   BondReading reading() const { return reading_; }
+  SPALL_ENGINE_STATE(broken_, fractureEnergy_) // bond states are scene data
 
 private:
   BondReading reading_;

@@ -5,6 +5,7 @@
 // instead of inflating the cell size.
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
+#include "core/StateIO.hpp"
 #include "engines/SpatialHash.hpp"
 
 namespace spall {
@@ -19,6 +20,7 @@ public:
   void rebuild(Scene& s);
   double skin() const { return skin_; }
   const SpatialHash& grid() const { return grid_; }
+  SPALL_ENGINE_STATE(skin_, xAtBuild_, grid_) // the contact list itself is scene data
 
 private:
   double skinFactor_; // skin as a fraction of the largest particle radius

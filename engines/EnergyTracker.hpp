@@ -18,6 +18,7 @@ public:
   void finish(Scene& s) override;
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
   static double total(const EnergyLedger& l);
+  SPALL_ENGINE_STATE(csv_, initial_, last_, maxDrift_, lastStep_)
 
 private:
   void record(const Scene& s);

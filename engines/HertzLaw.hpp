@@ -7,6 +7,7 @@
 // the largest overlap / R* per contact class; a run past 0.1 ends with a warning on stderr.
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
+#include "core/StateIO.hpp"
 #include "engines/HertzValidity.hpp"
 #include <vector>
 
@@ -27,6 +28,13 @@ public:
   // Number of pairs overlapping at the committed state that involve body.
   std::size_t contactsOf(const Scene& s, Index body) const;
   const HertzValidity& validity() const { return validity_; }
+  // The validity monitor's peaks; the per-pair cache is refilled (a restored contact list may
+  // carry the rebuild count it was filled for).
+  void saveState(StateWriter& w) const override { w.put(validity_); }
+  void restoreState(StateReader& r) override {
+    r.get(validity_);
+    lawsOfRebuild_ = -1;
+  }
 
 private:
   struct PairLaw {

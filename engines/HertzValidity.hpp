@@ -46,6 +46,18 @@ public:
   // One line if the run went past kLimit in any class, else nullopt.
   std::optional<std::string> warning() const;
 
+  // Checkpoint (core/StateIO.hpp).
+  template <class W> friend void write(W& w, const HertzValidity& v) {
+    w.put(v.current_);
+    for (const auto& p : v.peak_)
+      w.put(p.ratio, p.overlap, p.rStar, p.step, p.time, p.idI, p.idJ, p.where);
+  }
+  template <class R> friend void read(R& r, HertzValidity& v) {
+    r.get(v.current_);
+    for (auto& p : v.peak_)
+      r.get(p.ratio, p.overlap, p.rStar, p.step, p.time, p.idI, p.idJ, p.where);
+  }
+
 private:
   std::array<double, kContactClasses> current_{};
   std::array<OverlapPeak, kContactClasses> peak_{};

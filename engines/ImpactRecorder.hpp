@@ -57,6 +57,10 @@ public:
   const ImpactResult& result() const { return res_; } // complete after finish
   Index projectile() const { return projectile_; }
   double touch() const { return touch_; }
+  // What track() and record() change; the rest of res_ is filled by finish().
+  SPALL_ENGINE_STATE(res_.maxPenetration, res_.maxPenetrationTime, res_.maxForce, res_.maxForceTime,
+                     res_.contactStart, res_.contactEnd, res_.inContactAtEnd, impactPoint_,
+                     lastForce_, lastStep_, csv_)
 
 private:
   void track(const Scene& s);  // every step: peaks and contact times

@@ -41,6 +41,8 @@ public:
   void finish(Scene& s) override;
   void reportEnergy(const Scene&, EnergyLedger& l) const override;
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
+  SPALL_ENGINE_STATE(touched_, held_, hMax_, driftMax_, hf_, lostTime_, lostLoad_, work_, csv_,
+                     lastRow_)
 
   Mode mode() const { return mode_; }
   // End of the depth schedule h(t) [s] (depth mode).

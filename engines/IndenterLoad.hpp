@@ -12,6 +12,7 @@
 // and reported as EnergyLedger::externalWork["external"].
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
+#include "core/StateIO.hpp"
 #include <optional>
 
 namespace spall {
@@ -39,6 +40,7 @@ public:
     l.externalWork["external"] += work_;
   }
   void reportSummary(const Scene&, std::map<std::string, std::string>& out) const override;
+  SPALL_ENGINE_STATE(work_)
 
   // Total time steps of the schedule when given in steps (schedule = steps), else nullopt.
   std::optional<std::int64_t> scheduleSteps() const;

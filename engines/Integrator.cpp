@@ -2,8 +2,8 @@
 #include "core/Error.hpp"
 #include "core/Json.hpp"
 #include "core/Scene.hpp"
+#include "core/Stability.hpp"
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 namespace spall {
@@ -14,17 +14,8 @@ Integrator::Integrator(Params& p)
                      "fraction of dt_crit used by dt = auto [-]")),
       force_(p.boolean("force_dt", false, "accept a dt above the critical estimate")) {}
 
-double criticalTimeStep(const Scene& s) {
-  std::vector<double> rowSum(s.bodies.size(), 0.0);
-  for (const auto* e : s.forceEngines()) e->addStiffness(s, rowSum);
-  double w2 = 0;
-  for (std::size_t n = 0; n < rowSum.size(); ++n)
-    if (s.bodies.blocked[n] != kBlockAll) w2 = std::max(w2, rowSum[n]);
-  return w2 > 0 ? 2 / std::sqrt(w2) : std::numeric_limits<double>::infinity();
-}
-
 void Integrator::setup(Scene& s) {
-  dtCrit_ = criticalTimeStep(s);
+  s.dtCritical = dtCrit_ = criticalTimeStep(s);
   if (!dtGiven_) {
     if (!std::isfinite(dtCrit_))
       throw ConfigError(label() + ".dt = auto: no stiff interaction to estimate a time step from; "

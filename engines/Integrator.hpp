@@ -1,8 +1,6 @@
 #pragma once
-// Common part of the integrators: time step choice and the critical step estimate (docs/model.md
-// §6). The estimate bounds the highest angular frequency by Gershgorin's theorem on M^-1/2 K
-// M^-1/2, summing every force engine's stiffness bound, and takes dt_crit = 2 / omega_max (the
-// stability limit of velocity Verlet; RK4's is 2.83 / omega_max, so RK4 has extra margin).
+// Common part of the integrators: time step choice against the critical step estimate
+// (criticalTimeStep, core/Stability.hpp; docs/model.md §6).
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
 #include <optional>
@@ -34,9 +32,5 @@ private:
   bool force_;
   double dtCrit_ = 0;
 };
-
-// 2 / omega_max from the force engines' stiffness bounds over the free bodies (inf if no
-// stiffness).
-double criticalTimeStep(const Scene& s);
 
 } // namespace spall

@@ -4,6 +4,7 @@
 // body groups listed in `groups` (default: particles and the indenter; a projectile is undamped).
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
+#include "core/StateIO.hpp"
 
 namespace spall {
 
@@ -18,6 +19,7 @@ public:
   void reportEnergy(const Scene&, EnergyLedger& l) const override {
     l.dissipated["damping"] += dissipated_;
   }
+  SPALL_ENGINE_STATE(dissipated_)
 
 private:
   double alpha_;

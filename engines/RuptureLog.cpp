@@ -1,5 +1,6 @@
 #include "engines/RuptureLog.hpp"
 #include "core/Scene.hpp"
+#include "core/StateIO.hpp"
 #include <cstdio>
 
 namespace spall {
@@ -19,6 +20,16 @@ void RuptureLog::step(Scene& s) {
                   static_cast<long long>(e.b), e.midpoint.x(), e.midpoint.y(), e.midpoint.z());
     file_->stream() << buf << e.cause << '\n';
   }
+}
+
+void RuptureLog::saveState(StateWriter& w) const {
+  w.put(written_, file_->contents());
+}
+
+void RuptureLog::restoreState(StateReader& r) {
+  std::string text;
+  r.get(written_, text);
+  file_->replace(text);
 }
 
 void RuptureLog::finish(Scene& s) {

@@ -15,6 +15,8 @@ public:
   void setup(Scene& s) override;
   void step(Scene& s) override;
   void finish(Scene& s) override;
+  void saveState(StateWriter& w) const override;
+  void restoreState(StateReader& r) override;
 
 private:
   std::unique_ptr<AtomicFile> file_;

@@ -38,6 +38,21 @@ struct FragmentReport {
 // so labels and the report are the same whatever the bond order. Ties in size are ordered by label.
 FragmentReport findFragments(const Scene& s, std::size_t minSize = 2);
 
+inline void write(StateWriter& w, const Fragment& f) {
+  w.put(f.label, f.size, f.mass, f.centre, f.velocity);
+}
+inline void read(StateReader& r, Fragment& f) {
+  r.get(f.label, f.size, f.mass, f.centre, f.velocity);
+}
+inline void write(StateWriter& w, const FragmentReport& f) {
+  w.put(f.fragments, f.freeParticles, f.smallClusters, f.smallClusterParticles, f.detachedParticles,
+        f.components, f.minSize);
+}
+inline void read(StateReader& r, FragmentReport& f) {
+  r.get(f.fragments, f.freeParticles, f.smallClusters, f.smallClusterParticles, f.detachedParticles,
+        f.components, f.minSize);
+}
+
 class SpallDetector : public Engine {
 public:
   explicit SpallDetector(Params& p);
@@ -47,6 +62,7 @@ public:
   void finish(Scene& s) override;
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
   const FragmentReport& last() const { return last_; }
+  SPALL_ENGINE_STATE(csv_, last_, lastStep_, firstDetachment_)
 
 private:
   void detect(const Scene& s);

@@ -23,6 +23,13 @@ public:
   std::span<const std::uint32_t> members(const Cell& c) const;
   std::size_t occupiedCells() const { return keys_.size(); }
   std::size_t tableSlots() const { return slots_.size(); }
+  // Checkpoint (core/StateIO.hpp): the grid of the last rebuild.
+  template <class W> friend void write(W& w, const SpatialHash& g) {
+    w.put(g.slots_, g.keys_, g.start_, g.members_);
+  }
+  template <class R> friend void read(R& r, SpatialHash& g) {
+    r.get(g.slots_, g.keys_, g.start_, g.members_);
+  }
 
 private:
   static constexpr std::uint32_t kEmpty = ~std::uint32_t{0};

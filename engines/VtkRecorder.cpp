@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
+#include "core/StateIO.hpp"
 #include "engines/HertzLaw.hpp"
 #include "engines/VtkErrors.hpp"
 #include <algorithm>
@@ -299,6 +300,19 @@ void VtkRecorder::step(Scene& scene) {
 void VtkRecorder::finish(Scene& scene) {
   if (scene.stepIndex != lastStep_) record(scene);
   impl_->drain();
+}
+
+void VtkRecorder::saveState(StateWriter& w) const {
+  impl_->drain(); // the writer task appends to the .pvd entries
+  w.put(lastStep_, frames_, impl_->pvdP, impl_->pvdB);
+}
+
+void VtkRecorder::restoreState(StateReader& r) {
+  impl_->drain();
+  r.get(lastStep_, frames_, impl_->pvdP, impl_->pvdB);
+  writeFileAtomically((impl_->root / "particles.pvd").string(), pvdText(impl_->pvdP));
+  if (bonds_ != BondMode::None)
+    writeFileAtomically((impl_->root / "bonds.pvd").string(), pvdText(impl_->pvdB));
 }
 
 void VtkRecorder::record(const Scene& scene) {

@@ -26,6 +26,10 @@ public:
   void step(Scene& scene) override;   // a frame every `interval` steps
   void finish(Scene& scene) override; // last frame if not yet written; waits for the disk
   void reportSummary(const Scene&, std::map<std::string, std::string>& out) const override;
+  // Frame count and the .pvd entries: a resumed run continues the series (frame files are named
+  // by frame number, so frames written after the checkpoint are overwritten).
+  void saveState(StateWriter& w) const override;
+  void restoreState(StateReader& r) override;
 
   enum class BondMode { All, Broken, None };
 

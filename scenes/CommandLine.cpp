@@ -1,4 +1,5 @@
 #include "scenes/CommandLine.hpp"
+#include "core/Checkpoint.hpp"
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
 #include <boost/program_options.hpp>
@@ -39,7 +40,10 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
       "plugin,p", po::value<std::vector<std::string>>()->composing(),
       "load an engine plugin library")("list-engines", "list engines and their parameters")(
       "no-progress", "no progress line")(
-      "overwrite", "replace a finished run in run.output (its files are removed first)");
+      "overwrite", "replace a finished run in run.output (its files are removed first)")(
+      "resume", po::value<std::string>(),
+      "continue the run in RUN_DIR from its checkpoint (--set may change run.steps, "
+      "run.duration, run.threads and the checkpoint settings)");
   if (presets)
     desc.add_options()("preset", po::value<std::string>()->default_value("default"),
                        "named preset");
@@ -73,6 +77,29 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
     return cl;
   }
   const bool haveFile = vm.count("scene") != 0;
+  if (vm.count("resume")) {
+    if (haveFile || (presets && !vm["preset"].defaulted()))
+      throw ConfigError("--resume continues a run with its own configuration: give no scene file "
+                        "or --preset");
+    const std::string dir = vm["resume"].as<std::string>();
+    for (const auto& [k, v] : Checkpoint::read(dir + "/checkpoint.bin").config)
+      cl.config.setValue(k, v, "checkpoint in " + dir);
+    if (vm.count("set"))
+      for (const auto& a : vm["set"].as<std::vector<std::string>>()) {
+        Config one;
+        one.set(a);
+        const std::string key = one.given().front().first;
+        if (!changeableOnResume(key))
+          throw ConfigError("--resume: " + key +
+                            " cannot change (only run.steps, run.duration, "
+                            "run.threads and the checkpoint settings may)");
+        cl.config.merge(one);
+      }
+    cl.config.setValue("run.output", dir, "--resume");
+    cl.options.resume = dir;
+    cl.options.input = cl.config.given();
+    return cl;
+  }
   if (mode == Defaults::Underlay || !haveFile)
     cl.config = Config::fromString(defaults, "built-in scene");
   if (presets) {
@@ -94,6 +121,7 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
   }
   if (vm.count("set"))
     for (const auto& a : vm["set"].as<std::vector<std::string>>()) cl.config.set(a);
+  cl.options.input = cl.config.given();
   return cl;
 }
 } // namespace

@@ -1,8 +1,9 @@
 #pragma once
 // Command line shared by the scene executables:
 //   <exe> [scene.ini] [--set section.key=value]... [--threads N] [--plugin lib.so]...
-//         [--preset NAME] [--list-engines] [--help]
-// The configuration is the executable's embedded default, then the scene file, then --set.
+//         [--preset NAME] [--list-engines] [--resume RUN_DIR] [--help]
+// The configuration is the executable's embedded default, then the scene file, then --set; with
+// --resume, the configuration stored in RUN_DIR/checkpoint.bin.
 #include "core/Config.hpp"
 #include "core/Runner.hpp"
 #include <functional>

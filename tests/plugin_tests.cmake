@@ -7,6 +7,12 @@ target_compile_definitions(test_plugin PRIVATE SPALL_GRAVITY_PLUGIN="$<TARGET_FI
 add_dependencies(test_plugin spall_gravity)
 catch_discover_tests(test_plugin)
 
+# A velocity-dependent test plugin (drag) for the critical step and the instability guard.
+add_library(spall_drag MODULE ${CMAKE_CURRENT_LIST_DIR}/plugins/DragForce.cpp)
+target_link_libraries(spall_drag PRIVATE spall)
+set_target_properties(spall_drag PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(spall_drag PRIVATE -Wl,--no-undefined)
+
 # spall-run with the plugin on a tiny scene: must succeed.
 set(_gravity_scene ${CMAKE_CURRENT_LIST_DIR}/data/gravity_scene.ini)
 add_test(NAME plugin.spall_run_gravity
@@ -25,3 +31,8 @@ add_test(NAME plugin.spall_run_missing_plugin
 set_tests_properties(plugin.spall_run_missing_plugin PROPERTIES
                      PASS_REGULAR_EXPRESSION "error: cannot load plugin '/nonexistent.so'")
 unset(_gravity_scene)
+
+# The instability guard with the drag plugin and with a forced time step (exit 1, one line).
+add_test(NAME instability_guard
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/instability_guard.sh $<TARGET_FILE:spall-run>
+                 $<TARGET_FILE:spall_drag> ${CMAKE_CURRENT_BINARY_DIR}/instability_guard)

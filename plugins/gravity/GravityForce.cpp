@@ -6,6 +6,7 @@
 //   * parameters read through Params (typed, documented, defaults; unknown keys are an error);
 //   * energy bookkeeping consistent with the integrator (acceptEvaluation + reportEnergy);
 //   * a thread-count independent reduction (tbb::parallel_deterministic_reduce);
+//   * checkpoint state (SPALL_ENGINE_STATE);
 //   * the entry point spall_register_engines that the runner calls after dlopen.
 //
 // Scene file:   [engines] list = gravity velocity_verlet ...
@@ -16,6 +17,7 @@
 #include "core/Engine.hpp"
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
+#include "core/StateIO.hpp"
 #include <functional>
 #include <memory>
 #include <tbb/blocked_range.h>
@@ -68,7 +70,11 @@ public:
     l.externalWork["gravity"] += work_;
   }
 
-  // A constant force has no stiffness: addStiffness() keeps its default (adds nothing).
+  // A constant force has no stiffness: addStiffness() keeps its default (adds nothing), and it
+  // does not depend on velocity: addDampingRate() keeps its default too.
+
+  // State that changes during the run, saved in checkpoints so that --resume continues exactly.
+  SPALL_ENGINE_STATE(work_)
 
 private:
   spall::Vec3 g_;

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# The instability guard (core/Stability.hpp): a run past its stability limit ends with one line
+# (step, time, body, stable dt estimate, last good checkpoint), exit code 1, no result that looks
+# complete (no summary.json, final.csv or time series), and its last checkpoint intact (resuming
+# it up to its own step succeeds). A velocity-dependent force enters the critical time step.
+# Usage: instability_guard.sh <spall-run> <libspall_drag.so> <work dir>
+set -u
+exe=$1 drag=$2 work=$3
+here=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail=0
+bad() { echo "FAIL $*"; fail=1; }
+# name, expected text, args...: exit 1 with exactly one line on stderr containing text.
+expect_error() {
+  local name=$1 text=$2; shift 2
+  "$exe" --no-progress "$@" >/dev/null 2>err.txt; local rc=$?
+  if [ $rc -ne 1 ] || [ "$(wc -l < err.txt)" -ne 1 ] || ! grep -q -- "$text" err.txt; then
+    bad "$name: rc=$rc: $(cat err.txt)"
+  else
+    echo "ok   $name: $(cat err.txt)"
+  fi
+}
+# The run stopped by the guard: nothing committed but its checkpoint, which resumes to its step.
+stopped_cleanly() {
+  local name=$1 dir=$2
+  for f in summary.json final.csv energy.csv; do
+    [ ! -e "$dir/$f" ] || bad "$name: left $f behind"
+  done
+  [ -z "$(find "$dir" -name '*.tmp*')" ] || bad "$name: left temporary files"
+  local step
+  step=$(sed -n 's/.*last good checkpoint: .*checkpoint.bin (step \([0-9]*\)).*/\1/p' err.txt)
+  [ -n "$step" ] || { bad "$name: no checkpoint named"; return; }
+  if "$exe" --no-progress --resume "$dir" --plugin "$drag" --set run.steps="$step" >/dev/null 2>err2.txt &&
+    grep -q "\"steps\": $step," "$dir/summary.json"; then
+    echo "ok   $name: checkpoint of step $step intact (resumed)"
+  else
+    bad "$name: checkpoint of step $step does not resume: $(cat err2.txt)"
+  fi
+}
+scene=$here/data/drag_scene.ini
+# rate dt = 1: stable.
+"$exe" --no-progress "$scene" --plugin "$drag" --set run.output="$work/stable" >/dev/null 2>err.txt ||
+  bad "stable drag run: $(cat err.txt)"
+# rate dt = 3: the critical step includes the drag (2 / rate), so dt is refused at setup...
+expect_error "drag past its stable rate" "above the critical time step estimate 6.66" \
+  "$scene" --plugin "$drag" --set drag.rate=3e6 --set run.output="$work/refused"
+# ...and forced, the velocity doubles every step until the guard stops the run.
+expect_error "forced drag run" "unstable run stopped at step .*body 0.*stable dt estimate now 6.66.*e-07 s; last good checkpoint: .*checkpoint.bin" \
+  "$scene" --plugin "$drag" --set drag.rate=3e6 --set velocity_verlet.force_dt=true \
+  --set run.output="$work/forced"
+stopped_cleanly "forced drag run" "$work/forced"
+# A bonded block hit by a sphere, with a time step forced far above the critical estimate.
+cat > lattice.ini <<INI
+[run]
+output = $work/lattice
+steps = 2000
+checkpoint_interval = 5
+[lattice]
+size = 464e-9 464e-9 464e-9
+radius = 58e-9
+[sphere.p]
+group = projectile
+radius = 58e-9
+position = 232e-9 232e-9 600e-9
+velocity = 0 0 -100
+[engines]
+list = collider bond_force hertz_law velocity_verlet
+[velocity_verlet]
+dt = 2e-11
+force_dt = true
+INI
+expect_error "forced dt, bonded block" "unstable run stopped at step .*stable dt estimate now .*last good checkpoint: " lattice.ini
+stopped_cleanly "forced dt, bonded block" "$work/lattice"
+exit $fail
