@@ -11,3 +11,12 @@ add_test(NAME impact_smoke
 set_tests_properties(impact_smoke PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION
   "max contact force [0-9.e+-]+ mN.*crater depth [-0-9.e+]+ nm.*outcome (rebound|residual|perforated).*broken bonds [0-9]+.*fragments [0-9]+.*results in")
+
+# Checkpoint/restart of the impact scene, at a speed that breaks bonds (docs/checkpoint.md).
+add_test(NAME impact_restart_equality
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/restart_equality.sh $<TARGET_FILE:spall-impact>
+                 ${CMAKE_CURRENT_BINARY_DIR}/impact_restart run.duration 0.7e-9 0.35e-9 50
+                 --preset smoke --set impact.speed=400 --set energy_tracker.interval=20
+                 --set impact_recorder.interval=10 --set spall_detector.interval=20
+                 --set vtk_recorder.interval=50)
+set_tests_properties(impact_restart_equality PROPERTIES TIMEOUT 300)

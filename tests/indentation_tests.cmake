@@ -16,3 +16,11 @@ target_link_libraries(test_indentation PRIVATE spall_cli)
 target_compile_definitions(test_indentation PRIVATE
                            SPALL_NANOINDENT="$<TARGET_FILE:spall-nanoindent>")
 add_dependencies(test_indentation spall-nanoindent)
+
+# Checkpoint/restart: straight = stopped half-way and resumed (1 and 2 threads) = killed with
+# SIGKILL and resumed, bit for bit in every output (docs/checkpoint.md).
+add_test(NAME nanoindent_restart_equality
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/restart_equality.sh $<TARGET_FILE:spall-nanoindent>
+                 ${CMAKE_CURRENT_BINARY_DIR}/nanoindent_restart run.steps 4000 2000 1000
+                 --preset smoke --set vtk_recorder.interval=500)
+set_tests_properties(nanoindent_restart_equality PROPERTIES TIMEOUT 300)

@@ -45,7 +45,7 @@ scene=$here/data/drag_scene.ini
 expect_error "drag past its stable rate" "above the critical time step estimate 6.66" \
   "$scene" --plugin "$drag" --set drag.rate=3e6 --set run.output="$work/refused"
 # ...and forced, the velocity doubles every step until the guard stops the run.
-expect_error "forced drag run" "unstable run stopped at step .*body 0.*stable dt estimate now 6.66.*e-07 s; last good checkpoint: .*checkpoint.bin" \
+expect_error "forced drag run" "unstable run stopped at step .*body 0.*stable dt estimate 6.66.*e-07 s at setup.*; last good checkpoint: .*checkpoint.bin" \
   "$scene" --plugin "$drag" --set drag.rate=3e6 --set velocity_verlet.force_dt=true \
   --set run.output="$work/forced"
 stopped_cleanly "forced drag run" "$work/forced"
@@ -66,9 +66,11 @@ velocity = 0 0 -100
 [engines]
 list = collider bond_force hertz_law velocity_verlet
 [velocity_verlet]
-dt = 2e-11
+dt = 2e-11               ; about 50 x the critical estimate
 force_dt = true
+[bond_force]
+lambda = atomic          ; the stiff reading: the block itself goes unstable
 INI
-expect_error "forced dt, bonded block" "unstable run stopped at step .*stable dt estimate now .*last good checkpoint: " lattice.ini
+expect_error "forced dt, bonded block" "unstable run stopped at step .*stable dt estimate .* at setup, .* now; last good checkpoint: " lattice.ini
 stopped_cleanly "forced dt, bonded block" "$work/lattice"
 exit $fail
