@@ -59,7 +59,7 @@ Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg)
   plugins.insert(plugins.end(), opt.plugins.begin(), opt.plugins.end());
   for (const auto& p : plugins) reg.loadPlugin(p);
   build_ = buildScene(cfg, scene_, seed_, reg);
-  refuseFinishedRun(scene_.outputDir, overwrite_);
+  if (resume_.empty()) refuseFinishedRun(scene_.outputDir, overwrite_); // resuming: it continues
 }
 
 void Runner::execute() {

@@ -23,10 +23,10 @@ struct RunOptions {
   std::vector<std::string> plugins; // extra plugin libraries (--plugin)
   bool progress = true;             // progress line on a terminal
   bool overwrite = false;           // replace a finished run in run.output (--overwrite)
-  std::string resume;               // run directory to continue from its checkpoint (--resume)
+  std::string resume{};             // run directory to continue from its checkpoint (--resume)
   // The configuration as given, before an executable derived keys from it (stored in the
   // checkpoint, so a resumed run derives them again); empty: the configuration itself.
-  std::vector<std::pair<std::string, std::string>> input;
+  std::vector<std::pair<std::string, std::string>> input{};
 };
 
 // Parameters a resumed run may change (how long, how fast, where); every other parameter must

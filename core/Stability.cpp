@@ -40,12 +40,14 @@ double criticalTimeStep(const Scene& s) {
 
 bool KineticRunaway::check(std::int64_t step, double kinetic) {
   if (step % window != 0) return false;
-  if (last_ > 0 && kinetic >= 2 * last_)
+  if (last_ > 0 && kinetic >= 2 * last_) {
+    if (windows_++ == 0) first_ = kinetic / last_;
     growth_ *= kinetic / last_;
-  else
-    growth_ = 1, since_ = step;
+  } else {
+    growth_ = first_ = 1, since_ = step, windows_ = 0;
+  }
   last_ = kinetic;
-  return growth_ > factor;
+  return windows_ >= 3 && growth_ / first_ > factor;
 }
 
 } // namespace spall

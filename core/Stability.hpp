@@ -6,10 +6,12 @@
 //   * KineticRunaway: kinetic energy growing without bound. An explicit scheme past its stability
 //     limit amplifies a mode by a fixed factor per step, so the kinetic energy grows
 //     geometrically. Sampled every `window` steps, a window counts as growing when the energy at
-//     least doubled; the run is declared unstable when consecutive growing windows multiplied it
-//     by more than `factor` (1e8: a factor 1e4 in velocity). Physical growth from rest is
-//     polynomial, E ~ t^p, and consecutive doubling windows of it can multiply E by at most
-//     (1 / (1 - 2^(-1/p)))^p (6e5 for p = 6; a ramped load from rest gives p = 4, 1.6e3).
+//     least doubled; the run is declared unstable after at least three consecutive growing
+//     windows that, leaving out the first (which may be a jump from rest, e.g. a prescribed
+//     motion starting), multiplied it by more than `factor` (1e8: a factor 1e4 in velocity).
+//     Physical growth from rest is polynomial, E ~ t^p, and consecutive doubling windows of it
+//     can multiply E by at most (1 / (1 - 2^(-1/p)))^p (6e5 for p = 6; a ramped load from rest
+//     gives p = 4, 1.6e3).
 #include "core/Bodies.hpp"
 #include "core/StateIO.hpp"
 #include <optional>
@@ -39,14 +41,16 @@ public:
   double growth() const { return growth_; }     // over the current growing windows
   std::int64_t since() const { return since_; } // step where they began
   friend void write(StateWriter& w, const KineticRunaway& k) {
-    w.put(k.last_, k.growth_, k.since_);
+    w.put(k.last_, k.growth_, k.first_, k.since_, k.windows_);
   }
-  friend void read(StateReader& r, KineticRunaway& k) { r.get(k.last_, k.growth_, k.since_); }
+  friend void read(StateReader& r, KineticRunaway& k) {
+    r.get(k.last_, k.growth_, k.first_, k.since_, k.windows_);
+  }
 
 private:
-  double last_ = -1; // kinetic energy at the last window end (-1: none yet)
-  double growth_ = 1;
-  std::int64_t since_ = 0;
+  double last_ = -1;              // kinetic energy at the last window end (-1: none yet)
+  double growth_ = 1, first_ = 1; // product over the growing windows; the first one's factor
+  std::int64_t since_ = 0, windows_ = 0;
 };
 
 } // namespace spall

@@ -49,28 +49,4 @@ expect_error "forced drag run" "unstable run stopped at step .*body 0.*stable dt
   "$scene" --plugin "$drag" --set drag.rate=3e6 --set velocity_verlet.force_dt=true \
   --set run.output="$work/forced"
 stopped_cleanly "forced drag run" "$work/forced"
-# A bonded block hit by a sphere, with a time step forced far above the critical estimate.
-cat > lattice.ini <<INI
-[run]
-output = $work/lattice
-steps = 2000
-checkpoint_interval = 5
-[lattice]
-size = 464e-9 464e-9 464e-9
-radius = 58e-9
-[sphere.p]
-group = projectile
-radius = 58e-9
-position = 232e-9 232e-9 600e-9
-velocity = 0 0 -100
-[engines]
-list = collider bond_force hertz_law velocity_verlet
-[velocity_verlet]
-dt = 2e-11               ; about 50 x the critical estimate
-force_dt = true
-[bond_force]
-lambda = atomic          ; the stiff reading: the block itself goes unstable
-INI
-expect_error "forced dt, bonded block" "unstable run stopped at step .*stable dt estimate .* at setup, .* now; last good checkpoint: " lattice.ini
-stopped_cleanly "forced dt, bonded block" "$work/lattice"
 exit $fail

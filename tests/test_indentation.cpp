@@ -149,7 +149,7 @@ TEST_CASE("end-to-end nanoindentation: loading, recovery on unloading, finite E 
                      "[indenter_load]\np_max = 1e-3\nincrements = 3\nunload_increments = 2\n"
                      "ramp_time = 2e-9\nhold_time = 1e-9\nmax_hold_time = 3e-9\n"
                      "[run]\nduration = 20e-9\n");
-  Runner run(cfg, RunOptions{0, {}, false, {}, {}});
+  Runner run(cfg, RunOptions{0, {}, false});
   run.execute();
   const Scene& s = run.scene();
   const auto* ctrl = s.find<IndenterController>();
@@ -192,7 +192,7 @@ TEST_CASE("the controller stops the run when the indenter loses contact", "[inde
                                "max_hold_time = 1e-9\n[run]\nduration = 10e-9\n";
   SECTION("after_contact_loss = stop") {
     Config cfg = scene(out, std::string(kForceEngines) + schedule);
-    Runner run(cfg, RunOptions{0, {}, false, {}, {}});
+    Runner run(cfg, RunOptions{0, {}, false});
     run.execute();
     const Scene& s = run.scene();
     const auto* load = s.find<IndenterLoad>();
@@ -212,7 +212,7 @@ TEST_CASE("the controller stops the run when the indenter loses contact", "[inde
     Config cfg = scene(out, std::string(kForceEngines) + schedule +
                                 "[indenter_controller]\n"
                                 "after_contact_loss = hold\n");
-    Runner run(cfg, RunOptions{0, {}, false, {}, {}});
+    Runner run(cfg, RunOptions{0, {}, false});
     run.execute();
     const Scene& s = run.scene();
     const auto* ctrl = s.find<IndenterController>();
@@ -229,7 +229,7 @@ TEST_CASE("depth control follows the prescribed h(t) and measures the reaction",
                           "[indenter_controller]\nmode = depth\ndepth_max = 4e-9\nrate = 2\n"
                           "hold_time = 1e-9\ninterval = 20\nafter_contact_loss = hold\n"
                           "[energy_tracker]\ninterval = 20\n[run]\nduration = 6e-9\n");
-  Runner run(cfg, RunOptions{0, {}, false, {}, {}});
+  Runner run(cfg, RunOptions{0, {}, false});
   run.execute();
   const auto* ctrl = run.scene().find<IndenterController>();
   const auto rows = readPh(out / "ph.csv");
