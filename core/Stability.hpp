@@ -20,9 +20,9 @@ namespace spall {
 
 class Scene;
 
-// Critical time step (MODEL.md §6). Per free body, omega^2 bounds the highest angular frequency
-// by Gershgorin's theorem on M^-1/2 K M^-1/2 (every force engine's addStiffness) and r is the
-// damping rate of velocity-dependent forces (addDampingRate, d|F|/d|v| / m [1/s]). The step is
+// Critical time step (docs/model.md §6). Per free body, omega^2 bounds the highest angular
+// frequency by Gershgorin's theorem on M^-1/2 K M^-1/2 (every force engine's addStiffness) and r is
+// the damping rate of velocity-dependent forces (addDampingRate, d|F|/d|v| / m [1/s]). The step is
 //   dt_i = 2 / (r/2 + sqrt(omega^2 + r^2/4)),
 // the stability limit of the central-difference (velocity Verlet) scheme for a damped oscillator,
 // 2/omega (sqrt(1 + z^2) - z) with z = r / (2 omega): 2/omega without damping, 2/r without
