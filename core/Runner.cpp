@@ -155,8 +155,13 @@ void Runner::writeCheckpointNow() {
   const std::string path = scene_.outputDir + "/checkpoint.bin";
   StateWriter runner;
   runner.put(runaway_);
-  checkpointBytes_ = static_cast<std::int64_t>(
-      writeCheckpoint(path, scene_, input_, cfg_.effective(), runner.bytes()));
+  // Without the run directory: --resume names it, and a run's checkpoint does not depend on it.
+  auto input = input_;
+  std::erase_if(input, [](const auto& kv) { return kv.first == "run.output"; });
+  auto effective = cfg_.effective();
+  effective.erase("run.output");
+  checkpointBytes_ =
+      static_cast<std::int64_t>(writeCheckpoint(path, scene_, input, effective, runner.bytes()));
   checkpointSeconds_ +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++checkpoints_;
