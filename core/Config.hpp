@@ -40,6 +40,8 @@ public:
   // Moves every key of [from] to [to] (an old section name kept working), replacing the same key
   // of [to]; errors name both keys.
   void renameSection(const std::string& from, const std::string& to);
+  // Every key given (file, preset, --set, ...) with its value: the input a checkpoint stores.
+  std::vector<std::pair<std::string, std::string>> given() const;
   bool hasSection(const std::string& section) const;
   // Section names that start with prefix, e.g. "material." -> {"material.0", ...}, sorted.
   std::vector<std::string> sectionsWithPrefix(const std::string& prefix) const;

@@ -7,6 +7,7 @@
 // the largest overlap / R* per contact class; a run past 0.1 ends with a warning on stderr.
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
+#include "core/StateIO.hpp"
 #include "engines/HertzValidity.hpp"
 #include <vector>
 
@@ -29,6 +30,13 @@ public:
   // The validity monitor, of the committed state.
   const HertzValidity& validity() const { return validity_; }
   bool fillsContactForces() const override { return true; }
+  // The validity monitor's peaks; the per-pair cache is refilled (a restored contact list may
+  // carry the rebuild count it was filled for).
+  void saveState(StateWriter& w) const override { w.put(validity_); }
+  void restoreState(StateReader& r) override {
+    r.get(validity_);
+    lawsOfRebuild_ = -1;
+  }
 
 private:
   struct PairLaw {

@@ -45,6 +45,8 @@ public:
   bool readsContactForces() const override { return true; }
   bool endsRun() const override { return true; } // at the end of the schedule, or contact loss
   std::string progress(const Scene& s) const override;
+  SPALL_ENGINE_STATE(touched_, held_, hMax_, driftMax_, hf_, lostTime_, lostLoad_, work_, csv_,
+                     lastRow_, curve_.t, curve_.P, curve_.h, curve_.reaction)
 
   Mode mode() const { return mode_; }
   // End of the depth schedule h(t) [s] (depth mode).

@@ -15,6 +15,7 @@ endfunction()
 
 include(core_tests.cmake)
 include(analysis_tests.cmake)
+include(fuzz_tests.cmake)
 include(vtk_tests.cmake)
 include(plugin_tests.cmake OPTIONAL)
 include(indentation_tests.cmake OPTIONAL)

@@ -15,3 +15,11 @@ set_tests_properties(impact_smoke PROPERTIES TIMEOUT 120
 # spall-run on the scene file and the smoke preset gives spall-impact's smoke results bit for bit.
 spall_scene_file_test(impact_scene_file impact impact_smoke crater_depth_m penetration_max_m final_velocity_m_s
                       steps)
+# Checkpoint/restart of the impact scene, at a speed that breaks bonds (docs/checkpoint.md).
+add_test(NAME impact_restart_equality
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/restart_equality.sh $<TARGET_FILE:spall-impact>
+                 ${CMAKE_CURRENT_BINARY_DIR}/impact_restart run.duration 0.7e-9 0.35e-9 50
+                 --preset smoke --set impact.speed=400 --set energy_tracker.interval=20
+                 --set impact_recorder.interval=10 --set spall_detector.interval=20
+                 --set vtk_recorder.interval=50)
+set_tests_properties(impact_restart_equality PROPERTIES TIMEOUT 300)

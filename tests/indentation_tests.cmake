@@ -18,3 +18,10 @@ add_dependencies(test_indentation spall-nanoindent)
 
 # spall-run on the scene file and the smoke preset gives spall-nanoindent's smoke results bit for bit.
 spall_scene_file_test(nanoindent_scene_file nanoindentation nanoindent_smoke E_r_Pa H_Pa E_s_Pa S_N_per_m h_f_m steps)
+# Checkpoint/restart: straight = stopped half-way and resumed (1 and 2 threads) = killed with
+# SIGKILL and resumed, bit for bit in every output (docs/checkpoint.md).
+add_test(NAME nanoindent_restart_equality
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/restart_equality.sh $<TARGET_FILE:spall-nanoindent>
+                 ${CMAKE_CURRENT_BINARY_DIR}/nanoindent_restart run.steps 4000 2000 1000
+                 --preset smoke --set vtk_recorder.interval=500)
+set_tests_properties(nanoindent_restart_equality PROPERTIES TIMEOUT 300)
