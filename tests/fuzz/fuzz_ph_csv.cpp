@@ -1,6 +1,6 @@
 // A P-h curve: readPhCsv and the Oliver-Pharr analysis of whatever it accepts.
 #include "FuzzTarget.hpp"
-#include "OliverPharr.hpp"
+#include "analysis/OliverPharr.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace op = spall::analysis;
