@@ -1,8 +1,11 @@
 #pragma once
 // Energy bookkeeping every `interval` steps into energy.csv: kinetic, stored (bond, contact),
-// dissipated (damping, fracture), external work and the balance
+// dissipated (damping, fracture), external work of the loads (external) and the balance
 //   total = kinetic + stored + dissipated - external,
-// which stays constant up to the integrator's error.
+// which stays constant up to the integrator's error. Terms of other engines (plugins) get their
+// own columns after these: a stored or dissipated term under its name (e.g. drag), external work
+// as external_NAME (e.g. external_gravity), so the columns add up to total with the external
+// ones subtracted.
 #include "core/Config.hpp"
 #include "core/CsvSeries.hpp"
 #include "core/Engine.hpp"
@@ -21,7 +24,14 @@ public:
   SPALL_ENGINE_STATE(csv_, initial_, last_, maxDrift_, lastStep_)
 
 private:
+  using Terms = std::map<std::string, double> EnergyLedger::*;
+  struct Column {
+    Terms terms; // potential, dissipated or externalWork
+    std::string key;
+  };
+  bool hasColumn(Terms terms, const std::string& key) const;
   void record(const Scene& s);
+  std::vector<Column> columns_; // fixed at setup
   std::int64_t interval_;
   CsvSeries csv_;
   double initial_ = 0, last_ = 0, maxDrift_ = 0;

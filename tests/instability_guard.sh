@@ -41,6 +41,12 @@ scene=$here/data/drag_scene.ini
 # rate dt = 1: stable.
 "$exe" --no-progress "$scene" --plugin "$drag" --set run.output="$work/stable" >/dev/null 2>err.txt ||
   bad "stable drag run: $(cat err.txt)"
+# The plugin's dissipated energy has its own energy.csv column, and the columns add up to total
+# (stored and dissipated columns added, external ones subtracted).
+awk -F, 'NR == 1 { for (k = 1; k <= NF; ++k) hdr[k] = $k; if ($0 !~ /,drag,/) { print "no drag column: " $0; exit 1 }; next }
+  { s = 0; for (k = 3; k < NF; ++k) s += (index(hdr[k], "external") == 1 ? -$k : $k)
+    if ((s - $NF) ^ 2 > 1e-24 * ($NF ^ 2) + 1e-60) { print "row " NR ": columns sum to " s ", total " $NF; exit 1 } }' \
+  "$work/stable/energy.csv" || bad "energy.csv columns of the drag run"
 # rate dt = 3: the critical step includes the drag (2 / rate), so dt is refused at setup...
 expect_error "drag past its stable rate" "above the critical time step estimate 6.66" \
   "$scene" --plugin "$drag" --set drag.rate=3e6 --set run.output="$work/refused"
