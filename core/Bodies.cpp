@@ -1,5 +1,6 @@
 #include "core/Bodies.hpp"
 #include "core/Error.hpp"
+#include <algorithm>
 
 namespace spall {
 
@@ -14,7 +15,8 @@ Index Bodies::add(const BodySpec& s) {
   material.push_back(s.material);
   blocked.push_back(s.blocked);
   group.push_back(s.group);
-  id.push_back(s.id >= 0 ? s.id : (id.empty() ? 0 : id.back() + 1));
+  id.push_back(s.id >= 0 ? s.id : nextId);
+  nextId = std::max(nextId, id.back() + 1);
   return k;
 }
 

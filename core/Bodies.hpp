@@ -24,6 +24,7 @@ struct Bodies {
   std::vector<std::uint8_t> blocked; // BlockedDof bits
   std::vector<BodyGroup> group;
   std::vector<BodyId> id;
+  BodyId nextId = 0; // above every id so far: the id of a body added without one
 
   std::size_t size() const { return x.size(); }
   Index add(const BodySpec& s);

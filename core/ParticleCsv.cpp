@@ -1,8 +1,10 @@
 #include "core/ParticleCsv.hpp"
 #include "core/Error.hpp"
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -85,6 +87,25 @@ std::size_t bondNeighbours(Scene& scene, std::size_t first, double d) {
   for (const auto& [i, j] : pairs) scene.bonds.add(i, j, (x[j] - x[i]).norm());
   return pairs.size();
 }
+// The id in column c of a row: a non-negative integer not used by any earlier body.
+BodyId readId(const std::vector<std::string>& cells, std::size_t c, const std::string& path, int ln,
+              std::unordered_map<BodyId, int>& idLine) {
+  const std::string where = path + ":" + std::to_string(ln) + ": ";
+  char* end = nullptr;
+  errno = 0;
+  const long long id = c < cells.size() ? std::strtoll(cells[c].c_str(), &end, 10) : -1;
+  if (c >= cells.size() || cells[c].empty() || end != cells[c].c_str() + cells[c].size() ||
+      errno != 0 || id < 0)
+    throw ConfigError(where + "bad value in column 'id' (a non-negative integer)");
+  const auto [it, fresh] = idLine.emplace(id, ln);
+  if (!fresh)
+    throw ConfigError(where + "id " + std::to_string(id) + " is already used" +
+                      (it->second > 0 ? " on line " + std::to_string(it->second)
+                                      : std::string(" by a body defined elsewhere")) +
+                      " (ids must be unique)");
+  return id;
+}
+
 } // namespace
 
 ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
@@ -103,6 +124,10 @@ ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
   ParticleCsvReport rep;
   const std::size_t first = scene.bodies.size();
   std::vector<int> lines; // file line of each sphere, for messages
+  const bool hasId = col.count("id") != 0;
+  std::unordered_map<BodyId, int> idLine; // id -> file line (0: a body from elsewhere)
+  if (hasId)
+    for (std::size_t k = 0; k < first; ++k) idLine[scene.bodies.id[k]] = 0;
   for (int ln = 2; std::getline(in, line); ++ln) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto cells = splitCsv(line);
@@ -134,6 +159,7 @@ ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
       throw ConfigError(spec.path + ":" + std::to_string(ln) + ": radius " + cells[col["radius"]] +
                         " gives a mass that is not finite");
     if (v[8] != 0) b.blocked = kBlockAll, b.v.setZero(), ++rep.fixed;
+    if (hasId) b.id = readId(cells, col["id"], spec.path, ln, idLine);
     scene.bodies.add(b);
     lines.push_back(ln);
     ++rep.particles;

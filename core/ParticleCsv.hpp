@@ -1,6 +1,8 @@
 #pragma once
 // Spheres from a CSV file (packings made elsewhere): header with columns
-// x,y,z,vx,vy,vz,radius,material,fixed (any order; extra columns ignored), SI units.
+// x,y,z,vx,vy,vz,radius,material,fixed (any order; extra columns ignored), SI units. An optional
+// id column is kept as the body id (non-negative integers, unique among all bodies); without it,
+// bodies are numbered on from the highest id so far.
 #include "core/Scene.hpp"
 #include <string>
 
