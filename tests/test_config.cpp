@@ -147,3 +147,26 @@ TEST_CASE("coincident spheres in a particles CSV are refused with both ids") {
                         "6e-8,0,0,0,0,0,1e-7,0,0\n";
   CHECK(errorOf(ini) == ""); // 0.6 radii apart: a deep overlap, but a normal exists
 }
+
+TEST_CASE("a particles CSV id column is kept as the body id and must be unique") {
+  const auto dir = test::freshDir("csv_ids");
+  const auto csv = (dir / "p.csv").string();
+  const std::string ini = "[particles_csv]\nfile = " + csv +
+                          "\n[sphere.tip]\nradius = 1e-7\nposition = 0 0 1e-6\n"
+                          "[engines]\nlist = rk4\n[rk4]\ndt = 1e-12\n";
+  std::ofstream(csv) << "id,x,y,z,vx,vy,vz,radius,material,fixed\n"
+                        "17,0,0,0,0,0,0,1e-7,0,0\n3,3e-7,0,0,0,0,0,1e-7,0,0\n";
+  {
+    auto s = test::sceneFromIni(ini, false);
+    REQUIRE(s->bodies.size() == 3);
+    CHECK(s->bodies.id[0] == 17);
+    CHECK(s->bodies.id[1] == 3);
+    CHECK(s->bodies.id[2] == 18); // numbered on from the highest id, never reusing one
+  }
+  std::ofstream(csv) << "id,x,y,z,vx,vy,vz,radius,material,fixed\n"
+                        "4,0,0,0,0,0,0,1e-7,0,0\n4,3e-7,0,0,0,0,0,1e-7,0,0\n";
+  CHECK_THAT(errorOf(ini), Contains("p.csv:3: id 4 is already used on line 2"));
+  std::ofstream(csv) << "id,x,y,z,vx,vy,vz,radius,material,fixed\n"
+                        "-1,0,0,0,0,0,0,1e-7,0,0\n";
+  CHECK_THAT(errorOf(ini), Contains("p.csv:2: bad value in column 'id'"));
+}
