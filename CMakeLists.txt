@@ -30,6 +30,7 @@ add_subdirectory(analysis)
 add_subdirectory(engines)
 add_subdirectory(tools/analysis)
 add_subdirectory(scenes)
+add_subdirectory(tools/sweep)
 add_subdirectory(plugins/gravity)
 add_subdirectory(bench)
 

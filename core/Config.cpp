@@ -144,6 +144,16 @@ std::vector<std::string> Config::sectionsWithPrefix(const std::string& prefix) c
   return out;
 }
 
+std::vector<std::string> Config::keysInSection(const std::string& section) const {
+  const std::string prefix = section + ".";
+  std::vector<std::string> out;
+  for (auto it = entries_.lower_bound(prefix); it != entries_.end(); ++it) {
+    if (it->first.rfind(prefix, 0) != 0) break;
+    out.push_back(it->first.substr(prefix.size()));
+  }
+  return out;
+}
+
 void Config::fail(const std::string& key, const std::string& what) const {
   const auto it = entries_.find(key);
   const std::string where = it == entries_.end() ? "" : it->second.origin + ": ";

@@ -45,6 +45,8 @@ public:
   bool hasSection(const std::string& section) const;
   // Section names that start with prefix, e.g. "material." -> {"material.0", ...}, sorted.
   std::vector<std::string> sectionsWithPrefix(const std::string& prefix) const;
+  // Keys of one section without the section name ("axes" -> {"lattice.porosity", ...}), sorted.
+  std::vector<std::string> keysInSection(const std::string& section) const;
 
   double real(const std::string& key, double def, Range r, const std::string& doc);
   double requiredReal(const std::string& key, Range r, const std::string& doc);

@@ -1,0 +1,141 @@
+#include "RunDirectory.hpp"
+#include "core/AtomicFile.hpp"
+#include "core/Error.hpp"
+#include "core/Json.hpp"
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace spall::sweep {
+namespace {
+
+std::string quoted(const std::vector<std::string>& cmd) {
+  std::string out;
+  for (const auto& a : cmd)
+    out += (out.empty() ? "" : " ") +
+           (a.find_first_of(" \"'") == std::string::npos ? a : "'" + a + "'");
+  return out;
+}
+
+std::string lastLine(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+// fork + exec: the child dies with the sweep, and writes its output into log.txt.
+int runChild(const std::vector<std::string>& cmd, const fs::path& log) {
+  std::vector<char*> argv;
+  for (const auto& a : cmd) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    // Only async-signal-safe calls between fork and exec.
+    if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(127);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) _exit(127);
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    close(fd);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+// What makes a run's result: the executable's name and every argument but the thread count
+// (results are bitwise identical for any) and the output directory.
+std::string arguments(const Sweep& s, const RunSpec& r) {
+  auto cmd = s.command(r, "");
+  cmd.front() = fs::path(cmd.front()).filename().string();
+  std::vector<std::string> kept;
+  for (std::size_t k = 0; k < cmd.size(); ++k) {
+    if (cmd[k] == "--threads")
+      ++k;
+    else if (cmd[k] != "run.output=")
+      kept.push_back(cmd[k]);
+  }
+  kept.pop_back(); // the --set before run.output
+  return quoted(kept);
+}
+
+} // namespace
+
+std::string runDirectory(const Sweep& s, const RunSpec& r) {
+  return (fs::path(s.output) / r.name).string();
+}
+
+bool isFinished(const Sweep& s, const RunSpec& r) {
+  const fs::path dir = runDirectory(s, r);
+  if (!fs::is_regular_file(dir / "summary.json")) return false;
+  namespace pt = boost::property_tree;
+  pt::ptree rec;
+  try {
+    pt::read_json((dir / "sweep_run.json").string(), rec);
+  } catch (const pt::json_parser_error&) {
+    throw ConfigError(dir.string() + " has no readable sweep_run.json: not a run of a sweep; "
+                                     "remove it or choose another sweep.output");
+  }
+  if (rec.get<std::string>("arguments", "") != arguments(s, r))
+    throw ConfigError(dir.string() + " was run with other parameters (" +
+                      rec.get<std::string>("arguments", "") +
+                      "); choose another sweep.output or remove it");
+  return true;
+}
+
+RunOutcome executeRun(const Sweep& s, const RunSpec& r) {
+  const fs::path final = runDirectory(s, r);
+  const fs::path partial = final.string() + ".partial";
+  RunOutcome out;
+  std::error_code ec;
+  fs::remove_all(partial, ec); // an earlier, interrupted attempt
+  if (ec || !fs::create_directories(partial, ec)) {
+    out.error = "cannot create " + partial.string() + (ec ? ": " + ec.message() : "");
+    return out;
+  }
+  const auto cmd = s.command(r, partial.string());
+  writeFileAtomically((partial / "command.txt").string(), quoted(cmd) + "\n");
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = runChild(cmd, partial / "log.txt");
+  out.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (rc != 0 || !fs::is_regular_file(partial / "summary.json")) {
+    const std::string last = lastLine(partial / "log.txt");
+    out.error = "exit code " + std::to_string(rc) + (last.empty() ? "" : ": " + last);
+    return out;
+  }
+  std::map<std::string, std::string> rec{{"name", json::quote(r.name)},
+                                         {"index", std::to_string(r.index)},
+                                         {"command", json::quote(quoted(cmd))},
+                                         {"arguments", json::quote(arguments(s, r))},
+                                         {"wall_s", json::number(out.wallSeconds)}};
+  std::map<std::string, std::string> values;
+  for (std::size_t k = 0; k < s.axes.size(); ++k) values[s.axes[k].key] = json::quote(r.values[k]);
+  rec["axes"] = json::object(values);
+  writeFileAtomically((partial / "sweep_run.json").string(), json::object(rec) + "\n");
+  fs::rename(partial, final, ec);
+  if (ec) {
+    out.error = "cannot rename " + partial.string() + " to " + final.string() + ": " + ec.message();
+    return out;
+  }
+  out.ok = true;
+  return out;
+}
+
+} // namespace spall::sweep

@@ -1,0 +1,24 @@
+#pragma once
+// One run of a sweep on disk. The scene executable writes into <name>.partial/; only a run that
+// exited successfully with its summary.json is renamed to <name>/, so a directory under the
+// final name is always complete, and a killed sweep leaves at most .partial directories, which
+// the next sweep removes and runs again.
+#include "SweepSpec.hpp"
+#include <string>
+
+namespace spall::sweep {
+
+struct RunOutcome {
+  bool ok = false;
+  double wallSeconds = 0;
+  std::string error; // the executable's last output line when it failed
+};
+
+std::string runDirectory(const Sweep& s, const RunSpec& r);
+bool isFinished(const Sweep& s, const RunSpec& r);
+
+// Runs the scene executable as a child process (killed with the sweep: PR_SET_PDEATHSIG) and
+// renames its directory into place when it succeeded. Thread-safe; blocks until the run ends.
+RunOutcome executeRun(const Sweep& s, const RunSpec& r);
+
+} // namespace spall::sweep

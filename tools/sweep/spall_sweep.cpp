@@ -1,0 +1,130 @@
+// spall-sweep: runs every permutation of a sweep file's axes (porosity, P_max, seeds, any scene
+// key) as runs of a scene executable, on a local pool or over MPI ranks, resumably, and writes
+// the statistics per group (docs/sweeps.md).
+#include "LocalPool.hpp"
+#include "Statistics.hpp"
+#include "SweepMain.hpp"
+#include "core/AtomicFile.hpp"
+#include "core/Error.hpp"
+#include "scenes/CommandLine.hpp"
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+using namespace spall;
+using namespace spall::sweep;
+
+namespace {
+
+const char* kUsage = "spall-sweep sweep.ini [--jobs N] [--threads T] [--list] [--no-progress]\n"
+                     "       mpirun -np N spall-sweep sweep.ini\n"
+                     "Runs every permutation of the sweep file's axes, each in its own directory "
+                     "under sweep.output\n(finished runs are kept and skipped), then writes "
+                     "runs.csv, aggregate.csv and table.md there.";
+
+int runLocal(const Sweep& s, int jobs, bool progress) {
+  fs::create_directories(s.output);
+  Coordinator c(s, static_cast<std::size_t>(jobs));
+  ProgressPrinter printer(progress);
+  {
+    LocalPool pool(s, c, jobs);
+    printer.update(c);
+    while (!c.allDone()) {
+      c.wait(std::chrono::seconds(1));
+      printer.update(c);
+    }
+  }
+  printer.finish(c);
+  return finishSweep(s, c);
+}
+
+std::string selfPath(const char* argv0) {
+  std::error_code ec;
+  const auto p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(argv0) : p.string();
+}
+
+int run(int argc, char** argv) {
+  po::options_description opts("options");
+  opts.add_options()("help,h", "this help")("jobs", po::value<int>(),
+                                            "concurrent runs on this machine (sweep.jobs)")(
+      "threads", po::value<int>(), "threads per run (sweep.threads)")(
+      "list", "list the runs and whether they are finished, run nothing")("no-progress",
+                                                                          "no progress line");
+  po::options_description hidden;
+  hidden.add_options()("sweep", po::value<std::string>());
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::positional_options_description pos;
+  pos.add("sweep", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+  } catch (const po::error& e) {
+    throw ConfigError(e.what());
+  }
+  if (vm.count("help")) {
+    std::cout << kUsage << "\n" << opts;
+    return 0;
+  }
+  if (!vm.count("sweep")) throw ConfigError("no sweep file given (usage: spall-sweep sweep.ini)");
+  Sweep s = readSweep(vm["sweep"].as<std::string>(), selfPath(argv[0]));
+  if (vm.count("threads")) {
+    s.threads = vm["threads"].as<int>();
+    if (s.threads < 1) throw ConfigError("--threads must be at least 1");
+  }
+  const bool progress = !vm.count("no-progress");
+  if (vm.count("list")) {
+    for (const auto& r : s.runs)
+      std::printf("%s %s\n", isFinished(s, r) ? "finished" : "to run  ", r.name.c_str());
+    return 0;
+  }
+  if (launchedByMpi()) return runMpi(argc, argv, s, progress);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int jobs = vm.count("jobs") ? vm["jobs"].as<int>() : s.jobs;
+  if (jobs == 0) jobs = std::max(1, cores / s.threads);
+  if (jobs < 1) throw ConfigError("--jobs must be at least 1");
+  if (jobs * s.threads > cores)
+    std::fprintf(stderr, "spall-sweep: note: %d runs x %d threads exceed the %d cores\n", jobs,
+                 s.threads, cores);
+  return runLocal(s, jobs, progress);
+}
+
+} // namespace
+
+namespace spall::sweep {
+
+bool launchedByMpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+int finishSweep(const Sweep& s, const Coordinator& c) {
+  std::ifstream in(s.file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  writeFileAtomically((fs::path(s.output) / "sweep.ini").string(), text.str());
+  const auto results = readResults(s);
+  writeTables(s, results, aggregate(s, results));
+  const auto failed = c.failures();
+  for (const auto& [name, error] : failed)
+    std::fprintf(stderr, "spall-sweep: run %s failed (%s)\n", name.c_str(), error.c_str());
+  std::printf("spall-sweep: %zu of %zu runs finished (%zu failed); tables in %s/{aggregate.csv,"
+              "table.md,runs.csv}\n",
+              results.size(), s.runs.size(), failed.size(), s.output.c_str());
+  return failed.empty() ? 0 : 1;
+}
+
+} // namespace spall::sweep
+
+int main(int argc, char** argv) {
+  return guardedMain("spall-sweep", [&] { return run(argc, argv); });
+}
