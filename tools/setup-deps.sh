@@ -4,7 +4,7 @@ set -euo pipefail
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
 pkgs=(cmake g++ make
   libeigen3-dev libtbb-dev
-  libboost-dev libboost-program-options-dev
+  libboost-dev libboost-program-options-dev libboost-mpi-dev openmpi-bin
   libvtk9-dev python3-vtk9 python3-numpy python3-matplotlib
   catch2 libbenchmark-dev clang-format)
 missing=()

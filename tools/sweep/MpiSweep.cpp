@@ -60,7 +60,7 @@ void work(const mpi::communicator& world, const Sweep& s) {
     long run = -1;
     world.recv(0, kAssign, run);
     if (run < 0) return;
-    const RunOutcome o = executeRun(s, s.runs[static_cast<std::size_t>(run)]);
+    const RunOutcome o = executeRun(s, s.runs[static_cast<std::size_t>(run)], world.rank());
     rep = {run, o.ok, o.wallSeconds, o.error};
   }
 }

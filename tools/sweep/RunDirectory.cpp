@@ -100,7 +100,7 @@ bool isFinished(const Sweep& s, const RunSpec& r) {
   return true;
 }
 
-RunOutcome executeRun(const Sweep& s, const RunSpec& r) {
+RunOutcome executeRun(const Sweep& s, const RunSpec& r, int rank) {
   const fs::path final = runDirectory(s, r);
   const fs::path partial = final.string() + ".partial";
   RunOutcome out;
@@ -125,6 +125,10 @@ RunOutcome executeRun(const Sweep& s, const RunSpec& r) {
                                          {"command", json::quote(quoted(cmd))},
                                          {"arguments", json::quote(arguments(s, r))},
                                          {"wall_s", json::number(out.wallSeconds)}};
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  rec["rank"] = std::to_string(rank);
+  rec["host"] = json::quote(host);
   std::map<std::string, std::string> values;
   for (std::size_t k = 0; k < s.axes.size(); ++k) values[s.axes[k].key] = json::quote(r.values[k]);
   rec["axes"] = json::object(values);

@@ -19,6 +19,7 @@ bool isFinished(const Sweep& s, const RunSpec& r);
 
 // Runs the scene executable as a child process (killed with the sweep: PR_SET_PDEATHSIG) and
 // renames its directory into place when it succeeded. Thread-safe; blocks until the run ends.
-RunOutcome executeRun(const Sweep& s, const RunSpec& r);
+// rank (the MPI rank, 0 locally) is recorded in the run's sweep_run.json.
+RunOutcome executeRun(const Sweep& s, const RunSpec& r, int rank = 0);
 
 } // namespace spall::sweep

@@ -1,0 +1,196 @@
+"""End-to-end tests of spall-sweep on a tiny sweep (2 porosities x 2 loads x 2 seeds on a
+~100-particle block, pair-distance bonds, about 0.5 s of CPU per run).
+
+usage: sweep_check.py CASE SPALL_SWEEP SPALL_NANOINDENT WORK_DIR [MPIEXEC]
+CASE: tiny        8 run directories; aggregate.csv's means equal the means of the summaries
+      interrupt   kill -9 after some runs finished, rerun: finished runs kept, same tables
+      mpi         1 and 2 MPI ranks give the tables of the local sweep (needs MPIEXEC)
+      bad         bad sweep files: one error line, exit 1, nothing created
+The reference tables of `tiny` are written to WORK_DIR/tiny; interrupt and mpi compare to them.
+"""
+import csv
+import json
+import os
+import shutil
+import signal
+import statistics
+import subprocess
+import sys
+import time
+
+case, SWEEP, NANO, WORK = sys.argv[1:5]
+MPIEXEC = sys.argv[5] if len(sys.argv) > 5 else None
+NAMES = [f"porosity-{p}_p_max-{m}_seed-{s}" for p in ("0.05", "0.2") for m in ("0.5e-3", "1e-3")
+         for s in (1, 2)]
+
+
+def sweep_file(path, out, extra=""):
+    with open(path, "w") as f:
+        f.write(f"""[sweep]
+executable = {NANO}
+preset = smoke
+output = {out}
+threads = 1
+porosity = 0.05 0.2
+p_max = 0.5e-3 1e-3
+seeds = 2
+{extra}
+[set]
+lattice.size = 0.58e-6 0.58e-6 0.464e-6
+sphere.indenter.position = 0.29e-6 0.29e-6 2e-6
+bond_force.lambda = pair_distance
+vtk_recorder.interval = 100000000
+""")
+    return path
+
+
+def fresh(name):
+    d = os.path.join(WORK, name)
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(d)
+    return d
+
+
+def run(cmd, **kw):
+    r = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    return r.returncode, r.stdout, r.stderr
+
+
+def fail(msg):
+    print("FAIL", msg)
+    sys.exit(1)
+
+
+def check_tables_equal(out, ref):
+    for t in ("aggregate.csv", "runs.csv"):
+        a, b = open(os.path.join(out, t)).read(), open(os.path.join(ref, t)).read()
+        if a != b:
+            fail(f"{out}/{t} differs from {ref}/{t}")
+    print(f"ok   {out}: aggregate.csv and runs.csv equal the uninterrupted local sweep's")
+
+
+def test_tiny():
+    d = fresh("tiny")
+    out = os.path.join(d, "out")
+    rc, so, se = run([SWEEP, sweep_file(os.path.join(d, "tiny.ini"), out), "--jobs", "2"])
+    if rc != 0:
+        fail(f"sweep exit {rc}: {se[-2000:]}")
+    dirs = sorted(x for x in os.listdir(out) if os.path.isdir(os.path.join(out, x)))
+    if dirs != sorted(NAMES):
+        fail(f"run directories {dirs}")
+    summaries = {n: json.load(open(os.path.join(out, n, "summary.json"))) for n in NAMES}
+    with open(os.path.join(out, "aggregate.csv")) as f:
+        rows = list(csv.DictReader(f))
+    if len(rows) != 4:
+        fail(f"{len(rows)} groups in aggregate.csv, expected 4")
+    checked = 0
+    for row in rows:
+        members = [n for n in NAMES
+                   if n.startswith(f"porosity-{row['porosity']}_p_max-{row['p_max']}_")]
+        for key in ("E_r_Pa", "E_s_Pa", "H_Pa", "h_max_m", "broken_bonds"):
+            vals = [float(summaries[n][key]) for n in members]
+            # the summary's own record of the run's parameters, not the sweep's naming
+            for n in members:
+                p = summaries[n]["parameters"]
+                if float(p["lattice.porosity"]) != float(row["porosity"]) or \
+                        float(p["indenter_load.p_max"]) != float(row["p_max"]):
+                    fail(f"{n}: summary parameters do not match its group")
+            mean, sd = statistics.fmean(vals), statistics.stdev(vals)
+            got_mean, got_sd = float(row[key + "_mean"]), float(row[key + "_std"])
+            tol = 1e-12 * max(1.0, abs(mean))
+            if abs(got_mean - mean) > tol or abs(got_sd - sd) > 1e-9 * max(1.0, abs(sd)):
+                fail(f"group {row['porosity']} {row['p_max']} {key}: aggregate mean/std "
+                     f"{got_mean}/{got_sd}, summaries {mean}/{sd}")
+            if int(row[key + "_n"]) != 2 or float(row[key + "_min"]) != min(vals) or \
+                    float(row[key + "_max"]) != max(vals):
+                fail(f"group {row['porosity']} {row['p_max']} {key}: n/min/max")
+            checked += 1
+    if "| 0.2 | 1e-3 | 2 |" not in open(os.path.join(out, "table.md")).read():
+        fail("table.md lacks the group row")
+    print(f"ok   8 run directories; {checked} means, std, min, max equal the summaries'")
+
+
+def finished(out):
+    return {n: os.stat(os.path.join(out, n, "summary.json")).st_mtime_ns for n in NAMES
+            if os.path.isdir(os.path.join(out, n))}
+
+
+def test_interrupt():
+    d = fresh("interrupt")
+    out = os.path.join(d, "out")
+    ini = sweep_file(os.path.join(d, "s.ini"), out)
+    p = subprocess.Popen([SWEEP, ini, "--jobs", "2", "--no-progress"], stdout=subprocess.DEVNULL,
+                         stderr=subprocess.DEVNULL)
+    t0 = time.time()
+    while len(finished(out)) < 3 and time.time() - t0 < 120:
+        time.sleep(0.05)
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    time.sleep(0.5)  # the children die with the sweep (PR_SET_PDEATHSIG)
+    before = finished(out)
+    if not 3 <= len(before) < len(NAMES):
+        fail(f"{len(before)} runs finished before the kill; the test needs an interrupted sweep")
+    for n in before:  # a run under its final name is complete
+        for f in ("summary.json", "sweep_run.json", "ph.csv"):
+            if not os.path.isfile(os.path.join(out, n, f)):
+                fail(f"{n} lacks {f} after the kill")
+    partial = [x for x in os.listdir(out) if x.endswith(".partial")]
+    rc, so, _ = run([SWEEP, ini, "--list"])
+    if so.count("finished ") != len(before):
+        fail(f"--list counts {so.count('finished ')} finished, {len(before)} directories")
+    rc, so, se = run([SWEEP, ini, "--jobs", "2", "--no-progress"])
+    if rc != 0:
+        fail(f"rerun exit {rc}: {se[-2000:]}")
+    after = finished(out)
+    for n, t in before.items():
+        if after[n] != t:
+            fail(f"{n} was recomputed by the rerun")
+    if len(after) != len(NAMES) or any(x.endswith(".partial") for x in os.listdir(out)):
+        fail("rerun did not complete every run")
+    print(f"ok   killed with {len(before)} finished and {len(partial)} partial runs; rerun kept "
+          f"the finished ones and ran {len(NAMES) - len(before)}")
+    check_tables_equal(out, os.path.join(WORK, "tiny", "out"))
+
+
+def test_mpi():
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    for ranks in (1, 2):
+        d = fresh(f"mpi{ranks}")
+        out = os.path.join(d, "out")
+        ini = sweep_file(os.path.join(d, "s.ini"), out)
+        rc, so, se = run([MPIEXEC, "-np", str(ranks), SWEEP, ini, "--no-progress"], env=env)
+        if rc != 0:
+            fail(f"mpirun -np {ranks}: exit {rc}: {se[-2000:]}")
+        hosts = {json.load(open(os.path.join(out, n, "sweep_run.json")))["rank"] for n in NAMES}
+        if len(hosts) != ranks:
+            fail(f"{ranks} ranks, but runs were made by ranks {sorted(hosts)}")
+        print(f"ok   mpirun -np {ranks}: runs made by ranks {sorted(hosts)}")
+        check_tables_equal(out, os.path.join(WORK, "tiny", "out"))
+
+
+def test_bad():
+    d = fresh("bad")
+    cases = [("unknown key", "porosty = 0.1", "unknown key 'sweep.porosty'"),
+             ("empty axis", "[axes]\nlattice.radius =", "empty axis"),
+             ("porosity >= 1", None, "out of range"),
+             ("negative porosity", None, "out of range"),
+             ("seeds and seed_list", "seed_list = 3 4", "not both")]
+    ok = True
+    for k, (name, extra, text) in enumerate(cases):
+        out = os.path.join(d, f"out{k}")
+        ini = sweep_file(os.path.join(d, f"bad{k}.ini"), out, extra or "")
+        if extra is None:
+            bad = "0.05 1.0" if ">=" in name else "-0.1 0.2"
+            s = open(ini).read().replace("porosity = 0.05 0.2", f"porosity = {bad}")
+            open(ini, "w").write(s)
+        rc, so, se = run([SWEEP, ini])
+        lines = se.strip().splitlines()
+        good = rc == 1 and len(lines) == 1 and text in lines[0] and not os.path.exists(out)
+        print(("ok  " if good else "FAIL"), f"{name}: rc={rc}: {se.strip()}")
+        ok &= good
+    if not ok:
+        sys.exit(1)
+
+
+{"tiny": test_tiny, "interrupt": test_interrupt, "mpi": test_mpi, "bad": test_bad}[case]()
