@@ -22,4 +22,6 @@ target_link_libraries(spall-sweep PRIVATE spall spall_cli Boost::program_options
 if(SPALL_SWEEP_MPI)
   target_link_libraries(spall-sweep PRIVATE Boost::mpi Boost::serialization MPI::MPI_CXX)
 endif()
+# Installed next to the scene executables, finding libspall in bin/../lib like them.
+set_target_properties(spall-sweep PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS spall-sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
