@@ -4,7 +4,7 @@ spall_embed_text(${CMAKE_CURRENT_BINARY_DIR}/embedded/ThesisTable61.hpp kThesisT
                  ${CMAKE_CURRENT_SOURCE_DIR}/thesis_table_6_1.csv)
 find_package(Boost 1.74 QUIET OPTIONAL_COMPONENTS mpi serialization)
 find_package(MPI QUIET COMPONENTS CXX)
-set(_sweep_sources spall_sweep.cpp SweepSpec.cpp RunDirectory.cpp Coordinator.cpp LocalPool.cpp
+set(_sweep_sources spall_sweep.cpp SweepSpec.cpp SweepRun.cpp Coordinator.cpp LocalPool.cpp
                    Statistics.cpp)
 if(Boost_MPI_FOUND AND MPI_CXX_FOUND)
   set(SPALL_SWEEP_MPI ON CACHE INTERNAL "spall-sweep built with MPI")

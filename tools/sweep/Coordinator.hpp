@@ -2,7 +2,7 @@
 // The sweep's run queue: hands out the runs that are not finished yet, one at a time, to
 // whoever asks first (local pool slots or MPI ranks), collects their outcomes and keeps the
 // progress line. Thread-safe.
-#include "RunDirectory.hpp"
+#include "SweepRun.hpp"
 #include <chrono>
 #include <condition_variable>
 #include <deque>

@@ -1,5 +1,5 @@
 #include "Statistics.hpp"
-#include "RunDirectory.hpp"
+#include "SweepRun.hpp"
 #include "ThesisTable61.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"

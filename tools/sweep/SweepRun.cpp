@@ -1,4 +1,4 @@
-#include "RunDirectory.hpp"
+#include "SweepRun.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
 #include "core/Json.hpp"
