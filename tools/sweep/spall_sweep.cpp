@@ -23,7 +23,8 @@ using namespace spall::sweep;
 
 namespace {
 
-const char* kUsage = "spall-sweep sweep.ini [--jobs N] [--threads T] [--list] [--no-progress]\n"
+const char* kUsage = "spall-sweep sweep.ini [--jobs N] [--threads T] [--list] [--tables] "
+                     "[--no-progress]\n"
                      "       mpirun -np N spall-sweep sweep.ini\n"
                      "Runs every permutation of the sweep file's axes, each in its own directory "
                      "under sweep.output\n(finished runs are kept and skipped), then writes "
@@ -56,8 +57,9 @@ int run(int argc, char** argv) {
   opts.add_options()("help,h", "this help")("jobs", po::value<int>(),
                                             "concurrent runs on this machine (sweep.jobs)")(
       "threads", po::value<int>(), "threads per run (sweep.threads)")(
-      "list", "list the runs and whether they are finished, run nothing")("no-progress",
-                                                                          "no progress line");
+      "list", "list the runs and whether they are finished, run nothing")(
+      "tables", "write the tables of the runs finished so far, run nothing")("no-progress",
+                                                                             "no progress line");
   po::options_description hidden;
   hidden.add_options()("sweep", po::value<std::string>());
   po::options_description all;
@@ -85,6 +87,10 @@ int run(int argc, char** argv) {
     for (const auto& r : s.runs)
       std::printf("%s %s\n", isFinished(s, r) ? "finished" : "to run  ", r.name.c_str());
     return 0;
+  }
+  if (vm.count("tables")) {
+    fs::create_directories(s.output);
+    return finishSweep(s, Coordinator(s, 1));
   }
   if (launchedByMpi()) return runMpi(argc, argv, s, progress);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
