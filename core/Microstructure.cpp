@@ -58,9 +58,10 @@ LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId
   rep.particles = rep.sites - rep.deleted;
   rep.porosity = static_cast<double>(rep.deleted) / static_cast<double>(rep.sites);
 
+  // Copies of the bindings: clang 14 (the fuzz build) cannot capture structured bindings.
+  const std::size_t sx = static_cast<std::size_t>(nx), sy = static_cast<std::size_t>(ny);
   auto site = [&](int ix, int iy, int iz) {
-    return static_cast<std::size_t>(ix) +
-           static_cast<std::size_t>(nx) * (iy + static_cast<std::size_t>(ny) * iz);
+    return static_cast<std::size_t>(ix) + sx * (iy + sy * iz);
   };
   std::vector<Index> bodyOf(rep.sites, -1);
   Bodies& b = scene.bodies;
