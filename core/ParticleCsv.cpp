@@ -34,8 +34,11 @@ Eigen::Matrix<std::int64_t, 3, 1> cellOf(const Vec3& p, double d) {
   return c;
 }
 
+// Unsigned arithmetic: the products wrap (defined) instead of overflowing; two cells sharing a
+// key only add candidates.
 std::int64_t cellKey(const Eigen::Matrix<std::int64_t, 3, 1>& c) {
-  return (c.x() * 73856093) ^ (c.y() * 19349663) ^ (c.z() * 83492791);
+  const auto u = c.cast<std::uint64_t>();
+  return static_cast<std::int64_t>((u.x() * 73856093u) ^ (u.y() * 19349663u) ^ (u.z() * 83492791u));
 }
 
 // Calls near(k, j) for every j < k of the spheres from `first` on whose centre lies within d of
