@@ -28,6 +28,8 @@ public:
   // A name that is no longer an engine: create() says `hint` (what to use instead).
   void retire(const std::string& name, const std::string& hint);
   bool has(const std::string& name) const;
+  // Retired names and what to use instead.
+  const std::map<std::string, std::string>& retired() const { return retired_; }
   // Throws ConfigError for an unknown name, listing the known ones.
   std::unique_ptr<Engine> create(const std::string& name, Params& p) const;
   std::vector<std::string> names() const;

@@ -5,6 +5,7 @@
 #include "core/ParticleCsv.hpp"
 #include "core/Placement.hpp"
 #include "core/Projectile.hpp"
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -239,6 +240,15 @@ void buildEngines(Config& c, Scene& s, const Registry& r) {
   for (const auto& e : list) {
     Params p(c, e.label);
     s.addEngine(r.create(e.type, p));
+  }
+  // Keys of a retired engine's section (not relabelled to a listed engine): say what replaced it
+  // rather than the generic unknown-key error.
+  for (const auto& [name, hint] : r.retired()) {
+    const auto keys = c.keysInSection(name);
+    const bool listed = std::any_of(list.begin(), list.end(),
+                                    [&](const EngineEntry& e) { return e.label == name; });
+    if (!keys.empty() && !listed)
+      c.fail(name + "." + keys.front(), "engine '" + name + "' " + hint);
   }
 }
 

@@ -162,6 +162,7 @@ N "fit fraction" "analysis.fit_fraction" --set analysis.fit_fraction=2
 N "area choice" "analysis.area" --set analysis.area=round
 N "zero indenter direction" "sphere.indenter.direction" --set "sphere.indenter.direction=0 0 0"
 N "negative load" "indenter_load.p_max" --set indenter_load.p_max=-1
+N "retired engine's key" "engine 'indenter_controller' was split by job" --set indenter_controller.hold_time=1
 N "indenter larger than the box" "sphere.indenter.radius" --set sphere.indenter.radius=1e-5
 # A valid scene into a finished run: refused unless --overwrite.
 try "spall-run: rerun into a finished run" "holds a finished run" "$run" good.ini --no-progress

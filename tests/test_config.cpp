@@ -83,6 +83,9 @@ TEST_CASE("a retired engine name says what replaces it") {
              Contains("engine 'indenter_controller' was split by job") &&
                  Contains("indenter_depth") && Contains("max_hold_time"));
   CHECK_FALSE(Registry::builtins().has("indenter_controller"));
+  // Its keys without it listed (an old --set): the same hint, not "unknown key".
+  CHECK_THAT(errorOf(std::string(kBase) + "[indenter_controller]\nhold_time = 1\n"),
+             Contains("indenter_controller.hold_time: engine 'indenter_controller' was split"));
 }
 
 TEST_CASE("a time step above the critical estimate is refused with the estimate") {
