@@ -71,6 +71,10 @@ public:
   // one member list. The default: no state.
   virtual void saveState(StateWriter&) const {}
   virtual void restoreState(StateReader&) {}
+  // True if this engine reads what `other` does in the same step (or at finish), so it must run
+  // after it. Stages order most pairs; within a stage the step order is engines.list's, and
+  // Scene::checkEngineOrder turns a wrong list order into one error line.
+  virtual bool follows(const Engine& /*other*/) const { return false; }
 
   const std::string& label() const { return label_; }
   void setLabel(std::string l) { label_ = std::move(l); }

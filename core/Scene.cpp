@@ -28,21 +28,38 @@ void Scene::addEngine(std::unique_ptr<Engine> e) {
   engines_.push_back(std::move(e));
 }
 
-void Scene::setup() {
-  stepOrder_.clear();
-  forceEngines_.clear();
-  for (auto& e : engines_) {
-    stepOrder_.push_back(e.get());
-    if (auto* fe = dynamic_cast<ForceEngine*>(e.get())) forceEngines_.push_back(fe);
-  }
-  // The user writes the thesis's order; stages make it unambiguous (stable within a stage).
-  // Within AfterStep, force engines' commits (bond rupture) come before controllers, so what a
-  // controller records in a step already includes that step's ruptures.
-  auto order = [](Engine* e) {
+namespace {
+// The user writes the thesis's order; stages make it unambiguous (stable within a stage). Within
+// AfterStep, force engines' commits (bond rupture) come before controllers, so what a controller
+// records in a step already includes that step's ruptures.
+std::vector<Engine*> stepOrderOf(const std::vector<std::unique_ptr<Engine>>& engines) {
+  std::vector<Engine*> order;
+  for (auto& e : engines) order.push_back(e.get());
+  auto rank = [](Engine* e) {
     return 2 * static_cast<int>(e->stage()) + (dynamic_cast<ForceEngine*>(e) ? 0 : 1);
   };
-  std::stable_sort(stepOrder_.begin(), stepOrder_.end(),
-                   [&](Engine* a, Engine* b) { return order(a) < order(b); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](Engine* a, Engine* b) { return rank(a) < rank(b); });
+  return order;
+}
+} // namespace
+
+void Scene::checkEngineOrder() const {
+  const auto order = stepOrderOf(engines_);
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (std::size_t j = i + 1; j < order.size(); ++j)
+      if (order[i]->follows(*order[j]))
+        throw ConfigError("engines.list: " + order[i]->label() + " reads " + order[j]->label() +
+                          "'s results, so it must run after it: list it after " +
+                          order[j]->label());
+}
+
+void Scene::setup() {
+  checkEngineOrder();
+  stepOrder_ = stepOrderOf(engines_);
+  forceEngines_.clear();
+  for (auto& e : engines_)
+    if (auto* fe = dynamic_cast<ForceEngine*>(e.get())) forceEngines_.push_back(fe);
   std::stable_sort(forceEngines_.begin(), forceEngines_.end(),
                    [](auto* a, auto* b) { return a->forceStage() < b->forceStage(); });
   const auto integrators = std::count_if(stepOrder_.begin(), stepOrder_.end(),

@@ -39,6 +39,8 @@ public:
     return nullptr;
   }
 
+  // ConfigError if an engine runs before one it follows (Engine::follows); setup() checks it too.
+  void checkEngineOrder() const;
   void setup();  // once, before the first step
   void step();   // one full time step through all engines
   void finish(); // end of run

@@ -241,6 +241,7 @@ void buildEngines(Config& c, Scene& s, const Registry& r) {
     Params p(c, e.label);
     s.addEngine(r.create(e.type, p));
   }
+  s.checkEngineOrder(); // here too, so --check finds a wrong order
   // Keys of a retired engine's section (not relabelled to a listed engine): say what replaced it
   // rather than the generic unknown-key error.
   for (const auto& [name, hint] : r.retired()) {

@@ -17,6 +17,10 @@ void IndenterStop::setup(Scene& s) {
   drive_ = &indenterDrive(s, label());
 }
 
+bool IndenterStop::follows(const Engine& other) const {
+  return dynamic_cast<const IndenterDrive*>(&other) != nullptr;
+}
+
 void IndenterStop::step(Scene& s) {
   const Index ind = drive_->indenter();
   const bool inContact = s.contactsOf(ind) > 0;

@@ -21,6 +21,8 @@ public:
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
   bool readsContactForces() const override { return true; }
   bool endsRun() const override { return true; } // at the end of the schedule, or contact loss
+  // The drive's step (indenter_depth's work term) must see the step before a hold.
+  bool follows(const Engine& other) const override;
   SPALL_ENGINE_STATE(touched_, hf_, lostTime_, lostLoad_)
 
   std::optional<double> finalDepth() const { return hf_; } // h_f, once contact was lost

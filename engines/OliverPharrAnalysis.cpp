@@ -5,7 +5,6 @@
 #include "core/Scene.hpp"
 #include "engines/IndenterStop.hpp"
 #include "engines/PhRecorder.hpp"
-#include <algorithm>
 #include <cstdio>
 #include <limits>
 
@@ -36,14 +35,6 @@ void OliverPharrAnalysis::setup(Scene& s) {
   if (!recorder_)
     throw ConfigError(label() + " analyses a ph_recorder's P-h curve: add one to engines.list" +
                       (recorderLabel_.empty() ? "" : " labelled " + recorderLabel_));
-  // Both run at the output stage in list order: the analysis needs the recorder's last row.
-  const auto& list = s.engines();
-  auto at = [&](const Engine* e) {
-    return std::find_if(list.begin(), list.end(), [&](const auto& p) { return p.get() == e; });
-  };
-  if (at(recorder_) > at(this))
-    throw ConfigError(label() + " analyses the curve at the end of the run: list it after " +
-                      recorder_->label() + " in engines.list");
   stop_ = s.find<IndenterStop>();
   // Indenter radius and moduli; the sample's Poisson ratio from the particle the indenter
   // touches first.
@@ -58,6 +49,12 @@ void OliverPharrAnalysis::setup(Scene& s) {
     const double gap = (b.x0[k] - b.x0[ind]).norm() - b.r[k] - b.r[ind];
     if (gap < nearest) nearest = gap, opts_.sampleNu = s.material(b.material[k]).nu;
   }
+}
+
+// Both run at the output stage in list order: the analysis needs the recorder's last row.
+bool OliverPharrAnalysis::follows(const Engine& other) const {
+  return dynamic_cast<const PhRecorder*>(&other) &&
+         (recorderLabel_.empty() || other.label() == recorderLabel_);
 }
 
 void OliverPharrAnalysis::finish(Scene&) {

@@ -22,6 +22,7 @@ public:
   Stage stage() const override { return Stage::Output; }
   void setup(Scene& s) override;
   void finish(Scene& s) override; // after the recorder's last row
+  bool follows(const Engine& other) const override;
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
   std::string report(const Scene& s) const override;
   const std::optional<analysis::OliverPharrResult>& result() const { return result_; }

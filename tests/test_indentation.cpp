@@ -254,6 +254,19 @@ TEST_CASE("one drive per indenter, and the depth schedule's hold is max_hold_tim
   CHECK_THAT(error("[engines]\nlist = boundary_conditions collider hertz_law indenter_depth rk4\n"
                    "[indenter_depth]\nhold_time = 1e-9\n"),
              Contains("indenter_depth.hold_time") && Contains("max_hold_time"));
+  // Same-stage engines in the wrong list order (Engine::follows).
+  CHECK(error("[engines]\nlist = boundary_conditions collider hertz_law rk4 indenter_stop "
+              "indenter_depth\n") ==
+        "engines.list: indenter_stop reads indenter_depth's results, so it must run after it: "
+        "list it after indenter_depth");
+  CHECK(error("[engines]\nlist = boundary_conditions collider hertz_law indenter_load rk4 "
+              "indenter_stop oliver_pharr ph_recorder\n") ==
+        "engines.list: oliver_pharr reads ph_recorder's results, so it must run after it: list it "
+        "after ph_recorder");
+  // A force engine's commit runs before the controllers whatever its place in the list.
+  CHECK(error("[engines]\nlist = boundary_conditions collider hertz_law rk4 indenter_stop "
+              "indenter_load\n")
+            .empty());
 }
 
 TEST_CASE("depth control follows the prescribed h(t) and measures the reaction", "[indent]") {
