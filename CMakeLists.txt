@@ -28,6 +28,7 @@ configure_file(core/Version.hpp.in ${CMAKE_BINARY_DIR}/generated/spall/Version.h
 add_subdirectory(core)
 add_subdirectory(analysis)
 add_subdirectory(engines)
+add_subdirectory(cli)
 add_subdirectory(tools/analysis)
 add_subdirectory(scenes)
 add_subdirectory(tools/sweep)

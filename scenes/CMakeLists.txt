@@ -1,7 +1,8 @@
-# Scene executables share the command line (Boost.Program_options stays in this one library).
+# Scene executables share the command line (presets, --resume, --list-engines; the parser itself
+# is cli/Options).
 include(${PROJECT_SOURCE_DIR}/cmake/Embed.cmake)
 add_library(spall_cli STATIC CommandLine.cpp)
-target_link_libraries(spall_cli PUBLIC spall PRIVATE Boost::program_options)
+target_link_libraries(spall_cli PUBLIC spall spall_options)
 target_include_directories(spall_cli PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/embedded)
 
 spall_embed_text(${CMAKE_CURRENT_BINARY_DIR}/embedded/DefaultImpact.hpp kDefaultScene

@@ -3,12 +3,11 @@
 #include "core/Error.hpp"
 #include "core/Json.hpp"
 #include "core/Registry.hpp"
-#include <boost/program_options.hpp>
 #include <iostream>
 
 namespace spall {
 
-namespace po = boost::program_options;
+namespace po = cli::po;
 
 namespace {
 struct EngineDoc {
@@ -103,19 +102,8 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
   if (presets)
     desc.add_options()("preset", po::value<std::string>()->default_value("default"),
                        "named preset");
-  po::options_description hidden;
-  hidden.add_options()("scene", po::value<std::vector<std::string>>(), "scene file");
-  po::options_description all;
-  all.add(desc).add(hidden);
-  po::positional_options_description pos;
-  pos.add("scene", -1);
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    throw ConfigError(std::string(e.what()) + " (see --help)");
-  }
+  const po::variables_map vm = cli::parse(argc, argv, desc, "scene");
+  const auto files = cli::positionals(vm, "scene");
   CommandLine cl;
   cl.options.threads = vm["threads"].as<int>();
   if (cl.options.threads < 0) throw ConfigError("--threads must be >= 0");
@@ -135,7 +123,7 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
     cl.stop = true;
     return cl;
   }
-  const bool haveFile = vm.count("scene") != 0;
+  const bool haveFile = !files.empty();
   if (vm.count("resume")) {
     if (haveFile || (presets && !vm["preset"].defaulted()))
       throw ConfigError("--resume continues a run with its own configuration: give no scene file "
@@ -173,8 +161,7 @@ CommandLine parse(int argc, char** argv, const std::string& usage, const std::st
     cl.config.setValue("run.preset", name, "--preset");
   }
   if (haveFile) // later files override earlier ones key by key (a scene, then a preset)
-    for (const auto& f : vm["scene"].as<std::vector<std::string>>())
-      cl.config.merge(Config::fromFile(f));
+    for (const auto& f : files) cl.config.merge(Config::fromFile(f));
   if (vm.count("set"))
     for (const auto& a : vm["set"].as<std::vector<std::string>>()) cl.config.set(a);
   cl.options.input = cl.config.given();
@@ -196,7 +183,7 @@ CommandLine parseCommandLine(int argc, char** argv, const std::string& usage,
 int runScene(const char* exe, int argc, char** argv, const std::string& usage,
              const std::string& base, const std::map<std::string, std::string>* presets,
              const std::function<void(Config&)>& adapt) {
-  return guardedMain(exe, [&] {
+  return cli::guardedMain(exe, [&] {
     auto cl = presets ? parseCommandLine(argc, argv, usage, base, *presets)
                       : parseCommandLine(argc, argv, usage, base, Defaults::WhenNoFile);
     if (cl.stop) return 0;
@@ -211,21 +198,6 @@ int runScene(const char* exe, int argc, char** argv, const std::string& usage,
     runner.printReport(exe);
     return 0;
   });
-}
-
-int guardedMain(const char* exe, const std::function<int()>& body) {
-  try {
-    return body();
-  } catch (const ConfigError& e) {
-    std::cerr << exe << ": error: " << e.what() << "\n";
-    return 1;
-  } catch (const RunError& e) {
-    std::cerr << exe << ": run failed: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << exe << ": internal error: " << e.what() << "\n";
-    return 2;
-  }
 }
 
 } // namespace spall

@@ -1,9 +1,10 @@
 #pragma once
-// Command line shared by the scene executables:
+// Command line shared by the scene executables (parsed by cli/Options, like every executable's):
 //   <exe> [scene.ini]... [--set section.key=value]... [--threads N] [--plugin lib.so]...
 //         [--preset NAME] [--list-engines [--json]] [--resume RUN_DIR] [--check] [--help]
 // The configuration is the executable's embedded default, then the scene files in order, then
 // --set; with --resume, the configuration stored in RUN_DIR/checkpoint.bin.
+#include "cli/Options.hpp"
 #include "core/Config.hpp"
 #include "core/Runner.hpp"
 #include <functional>
@@ -41,8 +42,5 @@ CommandLine parseCommandLine(int argc, char** argv, const std::string& usage,
 int runScene(const char* exe, int argc, char** argv, const std::string& usage,
              const std::string& base, const std::map<std::string, std::string>* presets,
              const std::function<void(Config&)>& adapt = {});
-
-// Runs body() and turns errors into one line on stderr and exit code 1 (2 for internal errors).
-int guardedMain(const char* exe, const std::function<int()>& body);
 
 } // namespace spall

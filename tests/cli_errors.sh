@@ -186,7 +186,7 @@ A "missing column" "no column 'depth'" nodepth.csv --any-file
 A "nan in the curve" "nan_ph.csv:3: column 'load'" nan_ph.csv --any-file
 A "bad number" "--theta" nano/ph.csv --theta abc
 A "bad area" "--area" nano/ph.csv --area round
-A "unknown option" "unknown option '--frobnicate'" nano/ph.csv --frobnicate
+A "unknown option" "unrecognised option '--frobnicate'" nano/ph.csv --frobnicate
 A "two files" "more than one input file" nano/ph.csv nano/ph.csv
 A "no file" "no input file" --json
 

@@ -1,35 +1,33 @@
 // spall-analyze: Oliver-Pharr analysis of a run's ph.csv (docs/model.md §10).
 #include "analysis/OliverPharr.hpp"
+#include "cli/Options.hpp"
+#include "core/Error.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <utility>
 
 namespace {
 
+using spall::ConfigError;
 using spall::analysis::OliverPharrOptions;
 using spall::analysis::OliverPharrResult;
 
 constexpr const char* usage =
-    "usage: spall-analyze ph.csv [--indenter-radius R_m] [--fit-fraction f] [--theta t]\n"
-    "                     [--area exact|printed] [--indenter-E Pa] [--indenter-nu x]\n"
-    "                     [--sample-nu x] [--json] [--any-file]\n"
+    "usage: spall-analyze ph.csv [options]\n"
     "\n"
     "Oliver-Pharr analysis of a load-depth curve (thesis 5.2). ph.csv needs the columns time (s),\n"
-    "load (applied load, N) and depth (m). Defaults: --indenter-radius 500e-9, --fit-fraction 0.7\n"
-    "(unloading points with P >= f P_max are fitted), --theta 0.75, --area exact (eq. 5.7;\n"
-    "'printed' is eq. 5.11), --indenter-E 345e9 (inf: rigid), --indenter-nu 0.29, --sample-nu "
-    "0.25.\n"
-    "--json prints a JSON object in SI units instead of the table.\n"
+    "load (applied load, N) and depth (m). Unloading points with P >= fit-fraction P_max are\n"
+    "fitted; --area printed is eq. 5.11 instead of the exact cap (eq. 5.7).\n"
     "ph.csv must belong to a finished run: its directory's summary.json (written last by the\n"
-    "run) must name it; --any-file analyses a P-h file from anywhere else.\n";
+    "run) must name it; --any-file analyses a P-h file from anywhere else.";
 
 struct Cli {
   std::string path;
@@ -39,60 +37,51 @@ struct Cli {
   bool anyFile = false;
 };
 
-double parseNumber(const std::string& flag, const std::string& text) {
-  double x = 0;
-  const char* last = text.data() + text.size();
-  const auto [end, ec] = std::from_chars(text.data(), last, x);
-  if (text.empty() || ec != std::errc{} || end != last)
-    throw std::runtime_error("invalid value '" + text + "' for " + flag + " (expected a number)");
-  return x;
+// Shortest text that reads back to the same double.
+std::string shortest(double x) {
+  char buf[32];
+  return {buf, std::to_chars(buf, buf + sizeof buf, x).ptr};
 }
 
 Cli parseArgs(int argc, char** argv) {
+  namespace po = spall::cli::po;
   Cli cli;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 == argc) throw std::runtime_error(arg + " needs a value");
-      return argv[++i];
-    };
-    auto& o = cli.options;
-    if (arg == "-h" || arg == "--help") {
-      cli.help = true;
-    } else if (arg == "--json") {
-      cli.json = true;
-    } else if (arg == "--any-file") {
-      cli.anyFile = true;
-    } else if (arg == "--indenter-radius") {
-      o.indenterRadius = parseNumber(arg, value());
-    } else if (arg == "--fit-fraction") {
-      o.fitFraction = parseNumber(arg, value());
-    } else if (arg == "--theta") {
-      o.theta = parseNumber(arg, value());
-    } else if (arg == "--indenter-E") {
-      o.indenterE = parseNumber(arg, value());
-    } else if (arg == "--indenter-nu") {
-      o.indenterNu = parseNumber(arg, value());
-    } else if (arg == "--sample-nu") {
-      o.sampleNu = parseNumber(arg, value());
-    } else if (arg == "--area") {
-      const auto v = value();
-      if (v == "exact")
-        o.area = OliverPharrOptions::Area::ExactCap;
-      else if (v == "printed")
-        o.area = OliverPharrOptions::Area::Printed;
-      else
-        throw std::runtime_error("invalid value '" + v + "' for --area (use exact or printed)");
-    } else if (arg.starts_with("-")) {
-      throw std::runtime_error("unknown option '" + arg + "' (see --help)");
-    } else if (!cli.path.empty()) {
-      throw std::runtime_error("more than one input file ('" + cli.path + "', '" + arg + "')");
-    } else {
-      cli.path = arg;
-    }
+  auto& o = cli.options;
+  std::string area = "exact";
+  // The analysis library's defaults, shown by --help.
+  auto number = [](double& x) { return po::value(&x)->default_value(x, shortest(x)); };
+  po::options_description desc("options");
+  desc.add_options()("help,h", "print this help")("indenter-radius", number(o.indenterRadius),
+                                                  "indenter radius [m]")(
+      "fit-fraction", number(o.fitFraction),
+      "fraction of P_max above which unloading points are fitted")("theta", number(o.theta),
+                                                                   "h_c = h_max - theta P_max / S")(
+      "area", po::value(&area)->default_value(area), "contact area: exact or printed")(
+      "indenter-E", number(o.indenterE), "indenter modulus [Pa] (inf: rigid)")(
+      "indenter-nu", number(o.indenterNu),
+      "indenter Poisson ratio")("sample-nu", number(o.sampleNu), "sample Poisson ratio")(
+      "json", "print a JSON object in SI units instead of the table")(
+      "any-file", "analyse a P-h file that is not part of a finished run");
+  const auto vm = spall::cli::parse(argc, argv, desc, "file");
+  if (vm.count("help")) {
+    std::cout << usage << "\n\n" << desc;
+    cli.help = true;
+    return cli;
   }
-  if (!cli.help && cli.path.empty())
-    throw std::runtime_error("no input file (usage: spall-analyze ph.csv [options], see --help)");
+  cli.json = vm.count("json") != 0;
+  cli.anyFile = vm.count("any-file") != 0;
+  if (area == "exact")
+    o.area = OliverPharrOptions::Area::ExactCap;
+  else if (area == "printed")
+    o.area = OliverPharrOptions::Area::Printed;
+  else
+    throw ConfigError("invalid value '" + area + "' for --area (use exact or printed)");
+  const auto files = spall::cli::positionals(vm, "file");
+  if (files.empty())
+    throw ConfigError("no input file (usage: spall-analyze ph.csv [options], see --help)");
+  if (files.size() > 1)
+    throw ConfigError("more than one input file ('" + files[0] + "', '" + files[1] + "')");
+  cli.path = files[0];
   return cli;
 }
 
@@ -114,12 +103,9 @@ std::string jsonString(const std::string& s) {
   return out + "\"";
 }
 
-// Shortest text that reads back to the same double; JSON has no infinity (a rigid indenter), so
-// non-finite values are null.
+// JSON has no infinity (a rigid indenter), so non-finite values are null.
 std::string jsonNumber(double x) {
-  if (!std::isfinite(x)) return "null";
-  char buf[32];
-  return {buf, std::to_chars(buf, buf + sizeof buf, x).ptr};
+  return std::isfinite(x) ? shortest(x) : "null";
 }
 
 void printJson(const Cli& cli, const OliverPharrResult& r) {
@@ -181,37 +167,33 @@ void requireFinishedRun(const std::string& path) {
   const fs::path csv(path), marker = csv.parent_path() / "summary.json";
   std::ifstream in(marker);
   if (!in)
-    throw std::runtime_error("'" + path + "' is not part of a finished run: no " + marker.string() +
-                             " (the run is incomplete: interrupted or still running; "
-                             "--any-file analyses it anyway)");
+    throw ConfigError("'" + path + "' is not part of a finished run: no " + marker.string() +
+                      " (the run is incomplete: interrupted or still running; "
+                      "--any-file analyses it anyway)");
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string summary = ss.str();
   const auto files = summary.find("\"files\":");
   if (files != std::string::npos &&
       summary.find(jsonString(csv.filename().string()), files) > summary.find(']', files))
-    throw std::runtime_error("'" + path + "' is not a file of the finished run in " +
-                             marker.string() + " (left over from another run?)");
+    throw ConfigError("'" + path + "' is not a file of the finished run in " + marker.string() +
+                      " (left over from another run?)");
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return spall::cli::guardedMain("spall-analyze", [&] {
     const Cli cli = parseArgs(argc, argv);
-    if (cli.help) {
-      std::fputs(usage, stdout);
-      return 0;
-    }
+    if (cli.help) return 0;
     if (!cli.anyFile) requireFinishedRun(cli.path);
-    const auto result = spall::analysis::analyze(spall::analysis::readPhCsv(cli.path), cli.options);
-    if (cli.json)
-      printJson(cli, result);
-    else
-      printTable(cli, result);
+    try {
+      const auto curve = spall::analysis::readPhCsv(cli.path);
+      const auto result = spall::analysis::analyze(curve, cli.options);
+      cli.json ? printJson(cli, result) : printTable(cli, result);
+    } catch (const spall::analysis::AnalysisError& e) {
+      throw ConfigError(e.what()); // a file that cannot be analysed: bad input
+    }
     return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "spall-analyze: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -19,7 +19,7 @@ target_include_directories(spall-sweep PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/embed
 target_compile_definitions(spall-sweep PRIVATE
                            SPALL_SWEEP_SCENES_DIR="${PROJECT_BINARY_DIR}/scenes"
                            BOOST_BIND_GLOBAL_PLACEHOLDERS) # property_tree 1.74 includes old bind
-target_link_libraries(spall-sweep PRIVATE spall spall_cli Boost::program_options)
+target_link_libraries(spall-sweep PRIVATE spall spall_options)
 if(SPALL_SWEEP_MPI)
   target_link_libraries(spall-sweep PRIVATE Boost::mpi Boost::serialization MPI::MPI_CXX)
 endif()

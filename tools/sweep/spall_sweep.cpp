@@ -4,10 +4,9 @@
 #include "LocalPool.hpp"
 #include "Statistics.hpp"
 #include "SweepMain.hpp"
+#include "cli/Options.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
-#include "scenes/CommandLine.hpp"
-#include <boost/program_options.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,7 +16,7 @@
 #include <thread>
 
 namespace fs = std::filesystem;
-namespace po = boost::program_options;
+namespace po = spall::cli::po;
 using namespace spall;
 using namespace spall::sweep;
 
@@ -60,24 +59,16 @@ int run(int argc, char** argv) {
       "list", "list the runs and whether they are finished, run nothing")(
       "tables", "write the tables of the runs finished so far, run nothing")("no-progress",
                                                                              "no progress line");
-  po::options_description hidden;
-  hidden.add_options()("sweep", po::value<std::string>());
-  po::options_description all;
-  all.add(opts).add(hidden);
-  po::positional_options_description pos;
-  pos.add("sweep", 1);
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-  } catch (const po::error& e) {
-    throw ConfigError(e.what());
-  }
+  const auto vm = cli::parse(argc, argv, opts, "sweep");
   if (vm.count("help")) {
     std::cout << kUsage << "\n" << opts;
     return 0;
   }
-  if (!vm.count("sweep")) throw ConfigError("no sweep file given (usage: spall-sweep sweep.ini)");
-  Sweep s = readSweep(vm["sweep"].as<std::string>(), selfPath(argv[0]));
+  const auto files = cli::positionals(vm, "sweep");
+  if (files.empty()) throw ConfigError("no sweep file given (usage: spall-sweep sweep.ini)");
+  if (files.size() > 1)
+    throw ConfigError("more than one sweep file ('" + files[0] + "', '" + files[1] + "')");
+  Sweep s = readSweep(files[0], selfPath(argv[0]));
   if (vm.count("threads")) {
     s.threads = vm["threads"].as<int>();
     if (s.threads < 1) throw ConfigError("--threads must be at least 1");
@@ -132,5 +123,5 @@ int finishSweep(const Sweep& s, const Coordinator& c) {
 } // namespace spall::sweep
 
 int main(int argc, char** argv) {
-  return guardedMain("spall-sweep", [&] { return run(argc, argv); });
+  return cli::guardedMain("spall-sweep", [&] { return run(argc, argv); });
 }
