@@ -4,6 +4,7 @@
 #include "core/Parallel.hpp"
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
+#include "core/SpatialHash.hpp"
 #include <algorithm>
 #include <cmath>
 #include <tbb/parallel_reduce.h>
@@ -60,12 +61,14 @@ void Collider::rebuild(Scene& s) {
     parallelFor(
         particles.size(), [&](std::size_t p) { cells[p] = cellOf(b.x[particles[p]], lo, cell); },
         4096);
-    grid_.build(cells);
+    SpatialHash grid;
+    grid.build(cells);
+    occupiedCells_ = grid.occupiedCells(), tableSlots_ = grid.tableSlots();
     // Two passes (count, then fill) so pairs come out ordered by i whatever the thread count.
     const double sk = skin_;
     auto visit = [&](std::size_t p, auto&& emit) {
       const Index i = particles[p];
-      grid_.forNeighbours(cells[p], [&](std::uint32_t m) {
+      grid.forNeighbours(cells[p], [&](std::uint32_t m) {
         const Index j = particles[m];
         const double cut = b.r[i] + b.r[j] + sk;
         if (j > i && (b.x[j] - b.x[i]).squaredNorm() < cut * cut) emit(j);
@@ -100,7 +103,7 @@ void Collider::rebuild(Scene& s) {
 void Collider::reportSummary(const Scene& s, std::map<std::string, std::string>& out) const {
   out["collider_rebuilds"] = std::to_string(s.contacts.rebuilds);
   out["collider_skin_m"] = json::number(skin_);
-  out["collider_occupied_cells"] = std::to_string(grid_.occupiedCells());
+  out["collider_occupied_cells"] = std::to_string(occupiedCells_);
 }
 
 SPALL_REGISTER_ENGINE(Collider, "collider", "cell-list contact candidates with a Verlet skin");

@@ -4,6 +4,7 @@
 #include "TestScene.hpp"
 #include "core/Rng.hpp"
 #include "core/Scene.hpp"
+#include "core/SpatialHash.hpp"
 #include "engines/Collider.hpp"
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -74,7 +75,7 @@ TEST_CASE("Collider: a particle thrown a millimetre away in a fracture run costs
   Bodies& b = s->bodies;
   auto* collider = s->find<Collider>();
   REQUIRE(colliderPairs(s->contacts) == bruteForcePairs(b, collider->skin()));
-  const std::size_t slotsIntact = collider->grid().tableSlots();
+  const std::size_t slotsIntact = collider->tableSlots();
 
   // Throw body 0 a millimetre away along the diagonal, fast; shake the rest so bonds break.
   b.x[0] += Vec3(1e-3, 1e-3, 1e-3);
@@ -88,8 +89,8 @@ TEST_CASE("Collider: a particle thrown a millimetre away in a fracture run costs
   CHECK(!s->ruptures.empty());                        // a fracture run
   CHECK(s->contacts.rebuilds - rebuildsBefore >= 10); // the flyer forces frequent rebuilds
   // The grid's size is set by the number of particles, not by the distance they span.
-  CHECK(collider->grid().occupiedCells() <= b.size());
-  CHECK(collider->grid().tableSlots() == slotsIntact);
+  CHECK(collider->occupiedCells() <= b.size());
+  CHECK(collider->tableSlots() == slotsIntact);
   // Still exactly the brute-force candidates (the flyer has none).
   collider->rebuild(*s);
   const PairSet pairs = colliderPairs(s->contacts);
