@@ -295,7 +295,7 @@ struct Footprint {
       0; // per-body engine arrays: Collider xAtBuild_, Rk4 xt_ vt_ dx_ dv_ f_, contact CSR starts
   double bonds = 0;      // Bonds arrays
   double bondEngine = 0; // BondForce::memoryBytes (general and lattice path arrays)
-  double contacts = 0;   // Contacts pairs and gather entries, HertzLaw reach_ law_ coef_
+  double contacts = 0;   // Contacts pairs and gather entries, HertzLaw::memoryBytes
   double total() const { return bodies + bodyEngines + bonds + bondEngine + contacts; }
 };
 
@@ -304,14 +304,14 @@ Footprint footprint(const Scene& s) {
   const Bodies& b = s.bodies;
   const Bonds& bo = s.bonds;
   const Contacts& c = s.contacts;
-  const double n = static_cast<double>(b.size()), nc = static_cast<double>(c.size()),
-               v3 = sizeof(Vec3);
+  const double n = static_cast<double>(b.size()), v3 = sizeof(Vec3);
   fp.bodies = bytes(b.x) + bytes(b.v) + bytes(b.f) + bytes(b.x0) + bytes(b.m) + bytes(b.r) +
               bytes(b.material) + bytes(b.blocked) + bytes(b.group) + bytes(b.id);
   fp.bodyEngines = n * v3 + 5 * n * v3 + bytes(c.byBody.start);
   fp.bonds = bytes(bo.i) + bytes(bo.j) + bytes(bo.b0) + bytes(bo.intact) + bytes(bo.breakStep);
   fp.bondEngine = static_cast<double>(s.find<BondForce>()->memoryBytes());
-  fp.contacts = bytes(c.i) + bytes(c.j) + bytes(c.byBody.entry) + 3 * nc * sizeof(double);
+  fp.contacts = bytes(c.i) + bytes(c.j) + bytes(c.byBody.entry) +
+                static_cast<double>(s.find<HertzLaw>()->memoryBytes());
   return fp;
 }
 

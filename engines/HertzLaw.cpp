@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tuple>
 
 namespace spall {
 
@@ -75,13 +77,16 @@ namespace {
 // pass, so that g++ vectorises it (out of line: inlined, the restricts are lost).
 [[gnu::noinline]] void hertzCoefficients(std::size_t begin, std::size_t end,
                                          const double* __restrict x, const Index* __restrict ci,
-                                         const Index* __restrict cj, const double* __restrict reach,
-                                         const double* __restrict law, double* __restrict coef) {
+                                         const Index* __restrict cj,
+                                         const std::uint32_t* __restrict lawOf,
+                                         const HertzLaw::PairLaw* __restrict laws,
+                                         double* __restrict coef) {
   for (std::size_t p = begin; p < end; ++p) {
     const Index i = 3 * ci[p], j = 3 * cj[p];
     const double dx = x[j] - x[i], dy = x[j + 1] - x[i + 1], dz = x[j + 2] - x[i + 2];
     const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-    coef[p] = hertzCoefficient(dist, reach[p], law[p]);
+    const HertzLaw::PairLaw l = laws[lawOf[p]];
+    coef[p] = hertzCoefficient(dist, l.reach, l.coef);
   }
 }
 } // namespace
@@ -98,22 +103,50 @@ void HertzLaw::addForces(const Scene& s, const State& st, Vec3* f) {
 
 void HertzLaw::fillHertzCoefficients(const Scene& s, const State& st) {
   const auto& c = s.contacts;
-  if (lawsOfRebuild_ != c.rebuilds || reach_.size() != c.size()) {
-    reach_.resize(c.size()), law_.resize(c.size());
-    parallelFor(
-        c.size(),
-        [&](std::size_t p) {
-          const PairLaw l = pairLaw(s, p);
-          reach_[p] = l.reach, law_[p] = l.coef;
-        },
-        4096);
-    lawsOfRebuild_ = c.rebuilds;
-  }
+  if (lawsOfRebuild_ != c.rebuilds || lawOf_.size() != c.size()) indexPairLaws(s);
   const double* x = st.x->data();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, c.size(), 4096), [&](const auto& r) {
-    hertzCoefficients(r.begin(), r.end(), x, c.i.data(), c.j.data(), reach_.data(), law_.data(),
+    hertzCoefficients(r.begin(), r.end(), x, c.i.data(), c.j.data(), lawOf_.data(), laws_.data(),
                       coef_.data());
   });
+}
+
+void HertzLaw::indexPairLaws(const Scene& s) {
+  const auto& c = s.contacts;
+  const Bodies& b = s.bodies;
+  laws_.clear();
+  lawOf_.resize(c.size());
+  lawsOfRebuild_ = c.rebuilds;
+  // A pair's law is set by its radii and materials: most pairs share the previous pair's.
+  using Key = std::tuple<double, double, std::int32_t, std::int32_t>;
+  std::map<Key, std::uint32_t> index;
+  Key last{-1.0, -1.0, -1, -1};
+  std::uint32_t lastLaw = 0;
+  const std::size_t most = std::max<std::size_t>(64, c.size() / 16);
+  for (std::size_t p = 0; p < c.size() && laws_.size() <= most; ++p) {
+    const Index i = c.i[p], j = c.j[p];
+    const Key key{b.r[i], b.r[j], b.material[i], b.material[j]};
+    if (key != last) {
+      auto [it, fresh] = index.emplace(key, static_cast<std::uint32_t>(laws_.size()));
+      if (fresh) laws_.push_back(pairLaw(s, p));
+      last = key, lastLaw = it->second;
+    }
+    lawOf_[p] = lastLaw;
+  }
+  if (laws_.size() <= most) return;
+  // Polydisperse packings: one law per pair, found in parallel, instead of a long serial search.
+  laws_.resize(c.size());
+  parallelFor(
+      c.size(),
+      [&](std::size_t p) {
+        laws_[p] = pairLaw(s, p);
+        lawOf_[p] = static_cast<std::uint32_t>(p);
+      },
+      4096);
+}
+
+std::size_t HertzLaw::memoryBytes() const {
+  return sizeof(PairLaw) * laws_.capacity() + 4 * lawOf_.capacity() + 8 * coef_.capacity();
 }
 
 void HertzLaw::gather(const Scene& s, const State& st, Vec3* f) const {
@@ -126,7 +159,7 @@ void HertzLaw::fillCommitted(Scene& s) const {
   if (!s.contactForcesWanted()) return;
   const auto& c = s.contacts;
   const Vec3* x = s.bodies.x.data();
-  const bool cached = lawsOfRebuild_ == c.rebuilds && reach_.size() == c.size();
+  const bool cached = lawsOfRebuild_ == c.rebuilds && lawOf_.size() == c.size();
   auto& out = s.committedPairForces();
   if (plastic_.enabled()) return plastic_.addPairForces(s, out);
   parallelFor(
@@ -137,7 +170,8 @@ void HertzLaw::fillCommitted(Scene& s) const {
           return;
         }
         const Vec3 d = x[c.j[p]] - x[c.i[p]];
-        out[p] += hertzCoefficient(d.norm(), reach_[p], law_[p]) * d;
+        const PairLaw& l = laws_[lawOf_[p]];
+        out[p] += hertzCoefficient(d.norm(), l.reach, l.coef) * d;
       },
       4096);
 }

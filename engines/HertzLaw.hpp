@@ -44,24 +44,30 @@ public:
     lawsOfRebuild_ = -1;
   }
 
-private:
-  struct PairLaw {
-    double reach; // r_i + r_j
-    double coef;  // 4/3 E* sqrt(R*)
+  struct PairLaw { // eq. 4.6 of a candidate pair
+    double reach;  // r_i + r_j
+    double coef;   // 4/3 E* sqrt(R*)
   };
+  std::size_t memoryBytes() const; // allocated by the per-pair arrays
+
+private:
   PairLaw pairLaw(const Scene& s, std::size_t pair) const;
   Vec3 pairForce(const Scene& s, const Vec3* x, std::size_t pair) const; // on the pair's i
   double eStar(const Scene& s, std::size_t pair) const;
   void fillCommitted(Scene& s) const;
+  void indexPairLaws(const Scene& s); // laws_ and lawOf_ for the current contact list
   void fillHertzCoefficients(const Scene& s, const State& st); // eq. 4.6 into coef_
   void gather(const Scene& s, const State& st, Vec3* f) const; // coef_ into forces per body
   double stiffnessOverlap_; // overlap / R* assumed for the time-step estimate
   std::size_t nMat_ = 0;
   std::vector<double> eStarTable_;
-  // Per candidate pair, for the collider rebuild below: r_i + r_j and 4/3 E* sqrt(R*).
-  std::vector<double> reach_, law_;
+  // The distinct laws of the candidate pairs and each pair's, for the collider rebuild below: a
+  // lattice has one or two (and one per tool), so 4 B per pair instead of two doubles
+  // (polydisperse packings: one law per pair).
+  std::vector<PairLaw> laws_;
+  std::vector<std::uint32_t> lawOf_;
   std::vector<double> coef_;        // force / distance of each pair at the last evaluation
-  std::int64_t lawsOfRebuild_ = -1; // Contacts::rebuilds when reach_ and law_ were filled
+  std::int64_t lawsOfRebuild_ = -1; // Contacts::rebuilds when laws_ and lawOf_ were filled
   HertzValidity validity_;
   ElasticPlasticContact plastic_;
 };
