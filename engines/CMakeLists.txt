@@ -36,5 +36,5 @@ vtk_module_autoinit(TARGETS spall_engines MODULES VTK::CommonCore VTK::CommonDat
 
 # The bond and contact passes vectorise only with a sqrt that need not set errno (g++ 12 reports
 # "control flow in loop" otherwise); nothing in spall reads errno.
-set_source_files_properties(BondForce.cpp HertzLaw.cpp LatticeBonds.cpp TARGET_DIRECTORY spall_engines
+set_source_files_properties(BondForce.cpp HertzLaw.cpp HertzValidity.cpp LatticeBonds.cpp TARGET_DIRECTORY spall_engines
                             PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -2,6 +2,8 @@
 #include "core/Json.hpp"
 #include "core/Parallel.hpp"
 #include "core/Scene.hpp"
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace spall {
@@ -23,16 +25,58 @@ double overlapRatio(const Bodies& b, const Contacts& c, std::size_t p) {
   return d > 0 ? d * reach / (b.r[i] * b.r[j]) : 0.0;
 }
 
-ContactClass classOf(const Bodies& b, Index i, Index j) {
-  return b.group[i] == BodyGroup::Particle && b.group[j] == BodyGroup::Particle
-             ? ContactClass::ParticleParticle
-             : ContactClass::ToolParticle;
+// ratio[p - begin] = d / R* of the pairs [begin, end), overlapRatio's operations for an
+// overlapping pair (0 otherwise). A free function over restrict pointers, like the Hertz force
+// pass, so that g++ vectorises it.
+[[gnu::noinline]] void overlapRatios(std::size_t begin, std::size_t end, const double* __restrict x,
+                                     const double* __restrict r, const Index* __restrict ci,
+                                     const Index* __restrict cj, double* __restrict ratio) {
+  for (std::size_t p = begin; p < end; ++p) {
+    const Index i = 3 * ci[p], j = 3 * cj[p];
+    const double dx = x[j] - x[i], dy = x[j + 1] - x[i + 1], dz = x[j + 2] - x[i + 2];
+    const double ri = r[ci[p]], rj = r[cj[p]];
+    const double reach = ri + rj, d = reach - std::sqrt(dx * dx + dy * dy + dz * dz);
+    ratio[p - begin] = std::max(d, 0.0) * reach / (ri * rj); // clamped, not branched
+  }
+}
+
+// The largest d / R* of each class over the pairs [begin, end) and its first pair; toolPairs
+// (ascending) are the pairs with a tool in them.
+std::array<Best, kContactClasses> largestOverlaps(std::size_t begin, std::size_t end,
+                                                  const Bodies& b, const Contacts& c,
+                                                  const std::vector<std::size_t>& toolPairs) {
+  Best pp, tp;
+  auto tool = std::lower_bound(toolPairs.begin(), toolPairs.end(), begin);
+  constexpr std::size_t block = 512;
+  double ratio[block];
+  for (std::size_t first = begin; first < end; first += block) {
+    const std::size_t n = std::min(block, end - first);
+    overlapRatios(first, first + n, b.x.data()->data(), b.r.data(), c.i.data(), c.j.data(), ratio);
+    for (; tool != toolPairs.end() && *tool < first + n; ++tool) {
+      double& q = ratio[*tool - first];
+      if (q > tp.ratio) tp = {q, *tool};
+      q = 0;
+    }
+    for (std::size_t q = 0; q < n; ++q)
+      if (ratio[q] > pp.ratio) pp = {ratio[q], first + q};
+  }
+  std::array<Best, kContactClasses> out;
+  out[static_cast<std::size_t>(ContactClass::ParticleParticle)] = pp;
+  out[static_cast<std::size_t>(ContactClass::ToolParticle)] = tp;
+  return out;
 }
 } // namespace
 
 void HertzValidity::observe(Scene& s) {
   const Bodies& b = s.bodies;
   const Contacts& c = s.contacts;
+  if (toolPairsOf_ != std::pair{c.rebuilds, c.size()}) {
+    toolPairs_.clear();
+    for (std::size_t p = 0; p < c.size(); ++p)
+      if (b.group[c.i[p]] != BodyGroup::Particle || b.group[c.j[p]] != BodyGroup::Particle)
+        toolPairs_.push_back(p);
+    toolPairsOf_ = {c.rebuilds, c.size()};
+  }
   // Fixed chunks, combined in order with a strict '>': the first largest pair wins, as serially.
   constexpr std::size_t chunk = 8192;
   const std::size_t nChunks = (c.size() + chunk - 1) / chunk;
@@ -40,11 +84,8 @@ void HertzValidity::observe(Scene& s) {
   parallelFor(
       nChunks,
       [&](std::size_t k) {
-        for (std::size_t p = k * chunk; p < std::min(c.size(), (k + 1) * chunk); ++p) {
-          const double r = overlapRatio(b, c, p);
-          Best& best = found[k][static_cast<std::size_t>(classOf(b, c.i[p], c.j[p]))];
-          if (r > best.ratio) best = {r, p};
-        }
+        found[k] =
+            largestOverlaps(k * chunk, std::min(c.size(), (k + 1) * chunk), b, c, toolPairs_);
       },
       1);
   std::array<Best, kContactClasses> best{};

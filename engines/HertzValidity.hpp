@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace spall {
@@ -57,11 +58,15 @@ public:
     r.get(v.current_);
     for (auto& p : v.peak_)
       r.get(p.ratio, p.overlap, p.rStar, p.step, p.time, p.idI, p.idJ, p.where);
+    v.toolPairsOf_ = {-1, 0};
   }
 
 private:
   std::array<double, kContactClasses> current_{};
   std::array<OverlapPeak, kContactClasses> peak_{};
+  // The candidate pairs with a tool in them, of the contact list (Contacts::rebuilds, size).
+  std::vector<std::size_t> toolPairs_;
+  std::pair<std::int64_t, std::size_t> toolPairsOf_{-1, 0};
 };
 
 } // namespace spall
