@@ -121,13 +121,12 @@ struct Fixture {
   LatticeReport rep;
   std::vector<Vec3> x, v;
   std::vector<std::uint8_t> intact;
-  std::vector<std::int64_t> breakStep;
   std::size_t overlapping = 0;
 
   Fixture(int sites, Kind kind) {
     buildScene(scene, rep, sites, kind);
     x = scene.bodies.x, v = scene.bodies.v;
-    intact = scene.bonds.intact, breakStep = scene.bonds.breakStep;
+    intact = scene.bonds.intact;
     overlapping = overlappingContacts(scene);
   }
   // Back to the state right after setup (bond flags included); the rupture log is emptied.
@@ -135,7 +134,6 @@ struct Fixture {
     std::copy(x.begin(), x.end(), scene.bodies.x.begin());
     std::copy(v.begin(), v.end(), scene.bodies.v.begin());
     std::copy(intact.begin(), intact.end(), scene.bonds.intact.begin());
-    std::copy(breakStep.begin(), breakStep.end(), scene.bonds.breakStep.begin());
     scene.find<BondForce>()->readIntact(scene);
     scene.ruptures.clear();
   }
@@ -308,7 +306,7 @@ Footprint footprint(const Scene& s) {
   fp.bodies = bytes(b.x) + bytes(b.v) + bytes(b.f) + bytes(b.x0) + bytes(b.m) + bytes(b.r) +
               bytes(b.material) + bytes(b.blocked) + bytes(b.group) + bytes(b.id);
   fp.bodyEngines = n * v3 + 5 * n * v3 + bytes(c.byBody.start);
-  fp.bonds = bytes(bo.i) + bytes(bo.j) + bytes(bo.b0) + bytes(bo.intact) + bytes(bo.breakStep);
+  fp.bonds = bytes(bo.i) + bytes(bo.j) + bytes(bo.b0) + bytes(bo.intact);
   fp.bondEngine = static_cast<double>(s.find<BondForce>()->memoryBytes());
   fp.contacts = bytes(c.i) + bytes(c.j) + bytes(c.byBody.entry) +
                 static_cast<double>(s.find<HertzLaw>()->memoryBytes());

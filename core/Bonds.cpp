@@ -8,7 +8,10 @@ void Bonds::add(Index a, Index b, double length) {
   j.push_back(std::max(a, b));
   b0.push_back(length);
   intact.push_back(1);
-  breakStep.push_back(-1);
+}
+
+void Bonds::reserve(std::size_t n) {
+  i.reserve(n), j.reserve(n), b0.reserve(n), intact.reserve(n);
 }
 
 std::size_t Bonds::countBroken() const {

@@ -1,7 +1,7 @@
 #pragma once
 // Cohesive bonds between particles (docs/model.md §3). A broken bond stays in the arrays as
-// inactive with its break step; bonds are never erased, so bond indices are stable for output and
-// logs.
+// inactive (its break step is in the scene's rupture log); bonds are never erased, so bond indices
+// are stable for output and logs.
 #include "core/Types.hpp"
 #include <array>
 #include <vector>
@@ -21,14 +21,14 @@ struct BondLattice {
 };
 
 struct Bonds {
-  std::vector<Index> i, j;             // body indices, i < j
-  std::vector<double> b0;              // equilibrium length = initial centre distance [m]
-  std::vector<std::uint8_t> intact;    // 1 intact, 0 broken
-  std::vector<std::int64_t> breakStep; // -1 while intact
-  std::vector<BondLattice> lattices;   // lattice blocks among them (built, not checkpointed)
+  std::vector<Index> i, j;           // body indices, i < j
+  std::vector<double> b0;            // equilibrium length = initial centre distance [m]
+  std::vector<std::uint8_t> intact;  // 1 intact, 0 broken
+  std::vector<BondLattice> lattices; // lattice blocks among them (built, not checkpointed)
 
   std::size_t size() const { return i.size(); }
   void add(Index a, Index b, double length);
+  void reserve(std::size_t n);
   std::size_t countBroken() const;
 };
 

@@ -50,7 +50,7 @@ void saveScene(StateWriter& w, const Scene& s) {
   std::vector<std::uint64_t> rng(s.rng.state(), s.rng.state() + 4);
   w.put(s.stepIndex, s.time, s.dt, rng, s.stopReason());
   w.put(b.x, b.v, b.f, b.x0, b.m, b.r, b.material, b.blocked, b.group, b.id);
-  w.put(bd.i, bd.j, bd.b0, bd.intact, bd.breakStep);
+  w.put(bd.i, bd.j, bd.b0, bd.intact);
   w.put(c.i, c.j, c.byBody.start, c.byBody.entry, c.rebuilds);
   w.put(s.ruptures);
   w.put(static_cast<std::uint64_t>(s.engines().size()));
@@ -132,7 +132,7 @@ void Checkpoint::restore(Scene& s) const {
   s.rng.restore(rng.data());
   if (!stop.empty()) s.requestStop(stop);
   r.get(b.x, b.v, b.f, b.x0, b.m, b.r, b.material, b.blocked, b.group, b.id);
-  r.get(bd.i, bd.j, bd.b0, bd.intact, bd.breakStep);
+  r.get(bd.i, bd.j, bd.b0, bd.intact);
   if (b.size() != nBodies || bd.size() != nBonds)
     throw ConfigError(where + " holds " + std::to_string(b.size()) + " bodies and " +
                       std::to_string(bd.size()) +

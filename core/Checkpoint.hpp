@@ -13,7 +13,7 @@ namespace spall {
 
 class Scene;
 
-inline constexpr std::uint32_t kCheckpointFormat = 1;
+inline constexpr std::uint32_t kCheckpointFormat = 2;
 
 struct Checkpoint {
   std::string path;

@@ -93,7 +93,7 @@ LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId
   block.particles = rep.particles;
   block.firstId = firstId;
   block.firstBond = scene.bonds.size();
-  scene.bonds.i.reserve(scene.bonds.size() + 13 * rep.particles);
+  scene.bonds.reserve(scene.bonds.size() + 13 * rep.particles); // no copies while growing
   for (int iz = 0; iz < nz; ++iz)
     for (int iy = 0; iy < ny; ++iy)
       for (int ix = 0; ix < nx; ++ix) {

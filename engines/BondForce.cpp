@@ -175,7 +175,6 @@ void BondForce::step(Scene& s) {
     for (auto k : list) {
       b.intact[k] = 0;
       ++committed;
-      b.breakStep[k] = s.stepIndex;
       ++broken_;
       fractureEnergy_ += law(k).ruptureEnergy();
       s.ruptures.push_back({s.stepIndex, s.time, k, s.bodies.id[b.i[k]], s.bodies.id[b.j[k]],

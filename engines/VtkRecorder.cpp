@@ -322,7 +322,11 @@ void VtkRecorder::record(const Scene& scene) {
   s.x = b.x, s.v = b.v, s.f = b.f, s.x0 = b.x0, s.r = b.r;
   s.material = b.material, s.blocked = b.blocked, s.group = b.group, s.id = b.id;
   s.bi = bd.i, s.bj = bd.j, s.intact = bd.intact;
-  if (bonds_ != BondMode::None) s.b0 = bd.b0, s.breakStep = bd.breakStep;
+  if (bonds_ != BondMode::None) {
+    s.b0 = bd.b0;
+    s.breakStep.assign(bd.size(), -1); // -1 while intact; the rupture log has each break's step
+    for (const RuptureEvent& e : scene.ruptures) s.breakStep[e.bond] = e.step;
+  }
   s.overlap.clear();
   if (scene.overlapMonitor.published) s.overlap = HertzValidity::perBody(scene); // docs/model.md §4
   ++frames_;
