@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# No FMA contraction anywhere: results must not depend on the instruction set a loop runs on
+# (core/VectorClones.hpp) nor on -march flags a user adds.
+add_compile_options(-ffp-contract=off)
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.4 CONFIG REQUIRED)

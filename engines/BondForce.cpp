@@ -5,6 +5,7 @@
 #include "core/Parallel.hpp"
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
+#include "core/VectorClones.hpp"
 #include <cmath>
 #include <map>
 #include <tbb/blocked_range.h>
@@ -122,16 +123,15 @@ void BondForce::restoreState(StateReader& r) {
 namespace {
 // coef[c] = intact F(u) / |d| for the general bonds k = general[c] between bi[c] and bj[c], c in
 // [begin, end): the force on bi[c] is coef[c] (x_j - x_i), on bj[c] its opposite. A free function
-// over restrict pointers with int offsets into the flat positions, kept out of line: g++ 12
-// vectorises it (gathers), which it did not for the same body inside a lambda over Vec3 arrays, nor
-// once inlined into the TBB body (the restricts are lost).
-[[gnu::noinline]] void bondCoefficients(std::size_t begin, std::size_t end,
-                                        const std::uint32_t* __restrict general,
-                                        const double* __restrict x, const Index* __restrict bi,
-                                        const Index* __restrict bj, const double* __restrict b0,
-                                        const std::uint8_t* __restrict intact,
-                                        const std::uint32_t* __restrict lawOf,
-                                        const BondLaw* __restrict laws, double* __restrict coef) {
+// over restrict pointers with int offsets into the flat positions, kept out of line and cloned per
+// vector width (core/VectorClones.hpp). g++ 12 does not vectorise it (-fopt-info-vec-missed: "no
+// vectype" for the per-bond law and intact loads): the lattice path is the fast one.
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void
+bondCoefficients(std::size_t begin, std::size_t end, const std::uint32_t* __restrict general,
+                 const double* __restrict x, const Index* __restrict bi, const Index* __restrict bj,
+                 const double* __restrict b0, const std::uint8_t* __restrict intact,
+                 const std::uint32_t* __restrict lawOf, const BondLaw* __restrict laws,
+                 double* __restrict coef) {
   for (std::size_t c = begin; c < end; ++c) {
     const std::uint32_t k = general[c];
     const Index i = 3 * bi[c], j = 3 * bj[c];

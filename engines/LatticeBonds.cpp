@@ -1,6 +1,7 @@
 #include "engines/LatticeBonds.hpp"
 #include "core/Parallel.hpp"
 #include "core/Scene.hpp"
+#include "core/VectorClones.hpp"
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -14,12 +15,14 @@ constexpr double kFar = 1e100;
 // coef[i] = intact F(u) / |d| of the bond from site i to site i + offset, for the sites [0, n) of
 // a plane: the force on i is coef (x_j - x_i). The arithmetic is the general path's
 // (BondForce.cpp bondCoefficients) operation for operation. A free function over restrict
-// pointers kept out of line, so that g++ 12 vectorises it (structure of arrays, contiguous loads).
+// pointers kept out of line, so that g++ 12 vectorises it (structure of arrays, contiguous loads),
+// at the CPU's vector width (core/VectorClones.hpp).
 // Two sites without a body give 0 / 0: only sites without a body read that coefficient.
-[[gnu::noinline]] void bondCoefficients(int n, const double* __restrict x,
-                                        const double* __restrict y, const double* __restrict z,
-                                        std::ptrdiff_t offset, const std::uint16_t* __restrict bits,
-                                        int d, BondLaw law, double b0, double* __restrict coef) {
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void
+bondCoefficients(int n, const double* __restrict x, const double* __restrict y,
+                 const double* __restrict z, std::ptrdiff_t offset,
+                 const std::uint16_t* __restrict bits, int d, BondLaw law, double b0,
+                 double* __restrict coef) {
   for (int i = 0; i < n; ++i) {
     const double dx = x[i + offset] - x[i], dy = y[i + offset] - y[i], dz = z[i + offset] - z[i];
     const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -30,10 +33,10 @@ constexpr double kFar = 1e100;
 
 // f[i] += coef[i] (x_{i + offset} - x_i) for the sites [0, n) of a row chunk: one direction of the
 // per-site sum (the general path's gather, operation for operation).
-[[gnu::noinline]] void addBonds(int n, const double* __restrict x, const double* __restrict y,
-                                const double* __restrict z, std::ptrdiff_t offset,
-                                const double* __restrict coef, double* __restrict fx,
-                                double* __restrict fy, double* __restrict fz) {
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void
+addBonds(int n, const double* __restrict x, const double* __restrict y, const double* __restrict z,
+         std::ptrdiff_t offset, const double* __restrict coef, double* __restrict fx,
+         double* __restrict fy, double* __restrict fz) {
   for (int i = 0; i < n; ++i) {
     fx[i] += coef[i] * (x[i + offset] - x[i]);
     fy[i] += coef[i] * (y[i + offset] - y[i]);

@@ -6,6 +6,7 @@
 #include "engines/BondForce.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 
 using namespace spall;
 
@@ -46,6 +47,29 @@ double largestDifference(const std::vector<Vec3>& a, const std::vector<Vec3>& b,
   }
   return diff;
 }
+
+// The bond forces of s computed here by plain scalar code, bond by bond in the general path's
+// order: per body its bonds in ascending index, coef (x_other - x_n), coef = intact F(u) / |d|.
+std::vector<Vec3> scalarBondForces(const Scene& s) {
+  const Bonds& b = s.bonds;
+  const auto& x = s.bodies.x;
+  const auto& bf = *s.find<BondForce>();
+  std::vector<std::vector<std::size_t>> bondsOf(s.bodies.size());
+  for (std::size_t k = 0; k < b.size(); ++k)
+    bondsOf[b.i[k]].push_back(k), bondsOf[b.j[k]].push_back(k);
+  std::vector<Vec3> f(s.bodies.size(), Vec3::Zero());
+  for (std::size_t n = 0; n < f.size(); ++n) {
+    Vec3 sum = Vec3::Zero();
+    for (const std::size_t k : bondsOf[n]) {
+      const Vec3 d = x[b.j[k]] - x[b.i[k]];
+      const double len = std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z());
+      const double coef = static_cast<double>(b.intact[k]) * bf.law(k).force(len - b.b0[k]) / len;
+      sum += coef * (x[b.i[k] ^ b.j[k] ^ static_cast<Index>(n)] - x[n]);
+    }
+    f[n] += sum;
+  }
+  return f;
+}
 } // namespace
 
 TEST_CASE("lattice and general bond paths give the same forces on the same porous lattice") {
@@ -79,6 +103,20 @@ TEST_CASE("lattice and general bond paths run the same steps, ruptures included"
   CHECK(lat->find<BondForce>()->broken() == gen->find<BondForce>()->broken());
   CHECK(lat->energy().potential.at("bond") ==
         Approx(gen->energy().potential.at("bond")).epsilon(1e-12));
+}
+
+// The pass runs at the CPU's vector width (core/VectorClones.hpp: AVX-512, AVX2 or SSE2); every
+// width must give the bits of scalar code.
+TEST_CASE("both bond paths give bitwise the forces of scalar code, at any vector width") {
+  for (const bool general : {false, true}) {
+    auto s = block(general);
+    std::vector<Vec3> f;
+    s->evaluateForces({s->bodies.x.data(), s->bodies.v.data(), 0}, f);
+    const std::vector<Vec3> ref = scalarBondForces(*s);
+    INFO((general ? "general" : "lattice") << " path");
+    REQUIRE(f.size() == ref.size());
+    CHECK(std::memcmp(f.data(), ref.data(), f.size() * sizeof(Vec3)) == 0);
+  }
 }
 
 TEST_CASE("a block whose bonds were edited after the build stays on the general path") {
