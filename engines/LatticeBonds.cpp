@@ -165,6 +165,10 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
   // Slabs of planes: each computes the coefficients of its planes and of the one below (every
   // bond once, the lower plane's twice), two planes at a time, then sums its sites' bonds.
   // Coefficients do not depend on the split, so neither do the forces: slabs follow the threads.
+  // Per plane only the sites from row 0 to row ny - 1 are computed: the halo rows before and after
+  // them, and the halo plane below the block, hold only bonds without a body, F / |d| = 0 (the
+  // rows stay as the window was allocated, zero; the plane is zero-filled).
+  const std::ptrdiff_t firstSite = row + 1, planeSites = row * (ny - 1) + nx;
   const int slabs = std::min(nz, 2 * ThreadLimit::active());
   parallelFor(
       static_cast<std::size_t>(slabs),
@@ -177,10 +181,13 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
           return window.data() + ((zPadded & 1) * kForward + d) * plane;
         };
         for (std::ptrdiff_t Z = z0; Z <= z1; ++Z) { // padded plane Z holds iz = Z - 1
-          const std::ptrdiff_t first = Z * plane;
+          const std::ptrdiff_t first = Z * plane, s0 = first + firstSite;
           for (int d = 0; d < kForward; ++d)
-            bondCoefficients(static_cast<int>(plane), xs + first, ys + first, zs + first,
-                             offset_[d], bits + first, d, law_[d], b0_[d], coefOf(Z, d));
+            if (Z == 0)
+              std::fill_n(coefOf(Z, d) + firstSite, planeSites, 0.0);
+            else
+              bondCoefficients(static_cast<int>(planeSites), xs + s0, ys + s0, zs + s0, offset_[d],
+                               bits + s0, d, law_[d], b0_[d], coefOf(Z, d) + firstSite);
           if (Z == z0) continue;
           for (std::ptrdiff_t iy = 0; iy < ny; ++iy) {
             const std::size_t r = static_cast<std::size_t>(iy + ny * (Z - 1));
