@@ -6,6 +6,7 @@
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include "core/VectorClones.hpp"
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <tbb/blocked_range.h>
@@ -135,8 +136,7 @@ bondCoefficients(std::size_t begin, std::size_t end, const std::uint32_t* __rest
   for (std::size_t c = begin; c < end; ++c) {
     const std::uint32_t k = general[c];
     const Index i = 3 * bi[c], j = 3 * bj[c];
-    const double dx = x[j] - x[i], dy = x[j + 1] - x[i + 1], dz = x[j + 2] - x[i + 2];
-    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double len = bondLength(x[j] - x[i], x[j + 1] - x[i + 1], x[j + 2] - x[i + 2]);
     // eq. 4.7: u = |xj - xi| - b0; a broken bond: 0 x F (branch-free, exact)
     coef[c] = intact[k] * laws[lawOf[k]].force(len - b0[k]) / len;
   }
@@ -158,16 +158,28 @@ void BondForce::addForces(const Scene& s, const State& st, Vec3* f) {
 void BondForce::step(Scene& s) {
   Bonds& b = s.bonds;
   const auto& x = s.bodies.x;
+  // The bond ranges to scan: all but the lattice blocks in which no intact bond is past delta.
+  std::vector<std::pair<std::size_t, std::size_t>> skip, chunks;
+  for (auto& lb : blocks_)
+    if (!lb.anyPastDelta(x.data())) skip.emplace_back(lb.firstBond(), lb.endBond());
+  std::sort(skip.begin(), skip.end());
+  skip.emplace_back(b.size(), b.size());
   // Find breaks in parallel per fixed chunk, then commit serially in bond order.
   constexpr std::size_t chunk = 16384;
-  const std::size_t nChunks = (b.size() + chunk - 1) / chunk;
-  std::vector<std::vector<std::uint32_t>> found(nChunks);
+  std::size_t from = 0;
+  for (const auto& [first, end] : skip) {
+    for (; from < first; from += chunk) chunks.emplace_back(from, std::min(first, from + chunk));
+    from = end;
+  }
+  std::vector<std::vector<std::uint32_t>> found(chunks.size());
   parallelFor(
-      nChunks,
+      chunks.size(),
       [&](std::size_t c) {
-        for (std::size_t k = c * chunk; k < std::min(b.size(), (c + 1) * chunk); ++k)
-          if (b.intact[k] && (x[b.j[k]] - x[b.i[k]]).norm() - b.b0[k] > law(k).delta)
+        for (std::size_t k = chunks[c].first; k < chunks[c].second; ++k) {
+          const Vec3 d = x[b.j[k]] - x[b.i[k]];
+          if (b.intact[k] && bondLength(d.x(), d.y(), d.z()) - b.b0[k] > law(k).delta)
             found[c].push_back(static_cast<std::uint32_t>(k));
+        }
       },
       1);
   std::size_t committed = 0;

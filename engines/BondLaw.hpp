@@ -11,8 +11,15 @@
 //     does not hold (k0 = A_B sigma* pi / delta is not A_B E / b0).
 #include "core/Material.hpp"
 #include <algorithm>
+#include <cmath>
 
 namespace spall {
+
+// |d| of a bond with d = x_j - x_i, as every bond loop computes it: the force pass, the lattice
+// path's rupture pre-check and the rupture check must agree to the bit on u = |d| - b0 > delta.
+inline double bondLength(double dx, double dy, double dz) {
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
 
 // sin(x) for x in [0, pi], inlined and vectorisable: libm's sin was 40 % of the bond loop. Folds
 // to y = min(x, pi - x) in [0, pi/2] and sums the odd Taylor series to y^21, whose first omitted

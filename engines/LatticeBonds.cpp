@@ -24,8 +24,7 @@ bondCoefficients(int n, const double* __restrict x, const double* __restrict y,
                  const std::uint16_t* __restrict bits, int d, BondLaw law, double b0,
                  double* __restrict coef) {
   for (int i = 0; i < n; ++i) {
-    const double dx = x[i + offset] - x[i], dy = y[i + offset] - y[i], dz = z[i + offset] - z[i];
-    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double len = bondLength(x[i + offset] - x[i], y[i + offset] - y[i], z[i + offset] - z[i]);
     // eq. 4.7: u = |xj - xi| - b0; a broken bond: 0 x F (branch-free, exact)
     coef[i] = static_cast<double>((bits[i] >> d) & 1u) * law.force(len - b0) / len;
   }
@@ -42,6 +41,23 @@ addBonds(int n, const double* __restrict x, const double* __restrict y, const do
     fy[i] += coef[i] * (y[i + offset] - y[i]);
     fz[i] += coef[i] * (z[i + offset] - z[i]);
   }
+}
+
+// Whether an intact bond from site i to site i + offset, i in [0, n), is past its rupture stretch
+// (BondForce::step's criterion, the same u as bondCoefficients). An OR over 64-bit lanes of
+// double comparisons (in this form; not with the bit as an integer): g++ 12 vectorises it for AVX2
+// and AVX-512, not for SSE2 (-fopt-info-vec-missed: "no vectype").
+[[gnu::noinline, SPALL_VECTOR_CLONES]] bool
+pastDelta(int n, const double* __restrict x, const double* __restrict y, const double* __restrict z,
+          std::ptrdiff_t offset, const std::uint16_t* __restrict bits, int d, double delta,
+          double b0) {
+  std::uint64_t past = 0;
+  for (int i = 0; i < n; ++i) {
+    const double len = bondLength(x[i + offset] - x[i], y[i + offset] - y[i], z[i + offset] - z[i]);
+    const double bit = static_cast<double>((bits[i] >> d) & 1u);
+    past |= bit * (len - b0) > bit * delta; // intact: u > delta; broken: 0 > 0 (or NaN), false
+  }
+  return past != 0;
 }
 } // namespace
 
@@ -150,7 +166,7 @@ std::size_t LatticeBonds::memoryBytes() const {
   return n;
 }
 
-void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
+void LatticeBonds::scatter(const Vec3* x) {
   parallelFor(
       site_.size(),
       [&](std::size_t q) {
@@ -158,6 +174,28 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
         xs_[site_[q]] = xq.x(), ys_[site_[q]] = xq.y(), zs_[site_[q]] = xq.z();
       },
       4096);
+}
+
+bool LatticeBonds::anyPastDelta(const Vec3* x) {
+  scatter(x);
+  const auto [nx, ny, nz] = cells_;
+  const std::ptrdiff_t firstSite = row_ + 1, planeSites = row_ * (ny - 1) + nx;
+  std::vector<std::uint8_t> past(static_cast<std::size_t>(nz), 0); // per plane
+  parallelFor(
+      past.size(),
+      [&](std::size_t iz) {
+        const std::ptrdiff_t s0 = static_cast<std::ptrdiff_t>(iz + 1) * plane_ + firstSite;
+        for (int d = 0; d < kForward && !past[iz]; ++d)
+          past[iz] =
+              pastDelta(static_cast<int>(planeSites), xs_.data() + s0, ys_.data() + s0,
+                        zs_.data() + s0, offset_[d], intact_.data() + s0, d, law_[d].delta, b0_[d]);
+      },
+      4);
+  return std::find(past.begin(), past.end(), 1) != past.end();
+}
+
+void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
+  scatter(x);
   const auto [nx, ny, nz] = cells_;
   const double *xs = xs_.data(), *ys = ys_.data(), *zs = zs_.data();
   const std::uint16_t* bits = intact_.data();

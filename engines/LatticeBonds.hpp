@@ -32,9 +32,13 @@ public:
   void breakBond(std::size_t bond); // a committed rupture of one of the block's bonds
   // Adds the block's bond forces at positions x to f (both indexed by body).
   void addForces(const Vec3* x, Vec3* f);
+  // Whether an intact bond of the block is past delta at positions x: one vectorised pass over
+  // the sites, so that BondForce::step scans the block's bonds only when one may break.
+  bool anyPastDelta(const Vec3* x);
   std::size_t memoryBytes() const; // allocated by the arrays
 
 private:
+  void scatter(const Vec3* x); // positions onto the site grid
   std::array<int, 3> cells_{};
   std::ptrdiff_t row_ = 0, plane_ = 0;                   // padded row and plane lengths
   std::array<std::ptrdiff_t, kForward> offset_{}, dz_{}; // forward neighbour: site offset, dz
