@@ -29,8 +29,12 @@ SpatialHash::Cell cellOf(const Vec3& p, const Vec3& origin, double size) {
 
 std::size_t SpatialHash::slotOf(const Cell& c) const {
   const std::size_t mask = slots_.size() - 1;
-  for (std::size_t s = hashCell(c) & mask;; s = (s + 1) & mask)
-    if (slots_[s] == kEmpty || keys_[slots_[s]] == c) return s;
+  for (std::size_t s = hashCell(c) & mask;; s = (s + 1) & mask) {
+    if (slots_[s] == kEmpty) return s;
+    // Component by component: std::array's == is a call to memcmp here (g++ 12).
+    const Cell& k = keys_[slots_[s]];
+    if (k[0] == c[0] && k[1] == c[1] && k[2] == c[2]) return s;
+  }
 }
 
 void SpatialHash::build(const std::vector<Cell>& cellOf) {
@@ -54,6 +58,20 @@ void SpatialHash::build(const std::vector<Cell>& cellOf) {
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
   for (std::size_t p = 0; p < cellOf.size(); ++p)
     members_[fill[cellNumber[p]]++] = static_cast<std::uint32_t>(p);
+}
+
+void SpatialHash::Neighbourhood::moveTo(const Cell& q) {
+  const bool sameRow = valid_ && q[1] == centre_[1] && q[2] == centre_[2];
+  if (sameRow && q[0] == centre_[0]) return;
+  const bool next = sameRow && q[0] == centre_[0] + 1;
+  for (std::int64_t dz = -1, k = 0; dz <= 1; ++dz)
+    for (std::int64_t dy = -1; dy <= 1; ++dy, k += 3) {
+      if (next) // the row's cells dx = 0, 1 become dx = -1, 0
+        cells_[k] = cells_[k + 1], cells_[k + 1] = cells_[k + 2];
+      for (std::int64_t dx = next ? 1 : -1; dx <= 1; ++dx)
+        cells_[k + 1 + dx] = grid_.members({q[0] + dx, q[1] + dy, q[2] + dz});
+    }
+  centre_ = q, valid_ = true;
 }
 
 std::span<const std::uint32_t> SpatialHash::members(const Cell& c) const {

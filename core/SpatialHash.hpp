@@ -24,11 +24,27 @@ public:
   std::span<const std::uint32_t> members(const Cell& c) const;
   // Calls f(m) for every member m of the 27 cells around q, cell by cell in a fixed order.
   template <class F> void forNeighbours(const Cell& q, F&& f) const {
-    for (std::int64_t dz = -1; dz <= 1; ++dz)
-      for (std::int64_t dy = -1; dy <= 1; ++dy)
-        for (std::int64_t dx = -1; dx <= 1; ++dx)
-          for (std::uint32_t m : members({q[0] + dx, q[1] + dy, q[2] + dz})) f(m);
+    Neighbourhood(*this).forEach(q, f);
   }
+  // forNeighbours for a sequence of centres, remembering the 27 cells of the last one: a centre
+  // one cell further along x looks up 9 cells instead of 27 (the members of a lattice come in x
+  // order, and the lookups, random accesses into the table, are the cost of a collider rebuild).
+  class Neighbourhood {
+  public:
+    explicit Neighbourhood(const SpatialHash& g) : grid_(g) {}
+    template <class F> void forEach(const Cell& q, F&& f) {
+      moveTo(q);
+      for (const auto& cell : cells_)
+        for (std::uint32_t m : cell) f(m);
+    }
+
+  private:
+    void moveTo(const Cell& q);
+    const SpatialHash& grid_;
+    std::array<std::span<const std::uint32_t>, 27> cells_; // dz, dy, dx ascending
+    Cell centre_{};
+    bool valid_ = false;
+  };
   std::size_t occupiedCells() const { return keys_.size(); }
   std::size_t tableSlots() const { return slots_.size(); }
   // Checkpoint (core/StateIO.hpp): the grid of the last rebuild.

@@ -7,6 +7,8 @@
 #include "core/SpatialHash.hpp"
 #include <algorithm>
 #include <cmath>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 namespace spall {
@@ -64,28 +66,32 @@ void Collider::rebuild(Scene& s) {
     SpatialHash grid;
     grid.build(cells);
     occupiedCells_ = grid.occupiedCells(), tableSlots_ = grid.tableSlots();
-    // Two passes (count, then fill) so pairs come out ordered by i whatever the thread count.
+    // Two passes (count, then fill) so pairs come out ordered by i whatever the thread count:
+    // emit(p, j) for every candidate j > i of particle p, each range of particles with its own
+    // neighbourhood (the last particle's 27 cells: the next one is usually one cell further).
     const double sk = skin_;
-    auto visit = [&](std::size_t p, auto&& emit) {
-      const Index i = particles[p];
-      grid.forNeighbours(cells[p], [&](std::uint32_t m) {
-        const Index j = particles[m];
-        const double cut = b.r[i] + b.r[j] + sk;
-        if (j > i && (b.x[j] - b.x[i]).squaredNorm() < cut * cut) emit(j);
-      });
+    auto forCandidates = [&](auto&& emit) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, particles.size(), 256),
+                        [&](const auto& range) {
+                          SpatialHash::Neighbourhood around(grid);
+                          for (std::size_t p = range.begin(); p != range.end(); ++p) {
+                            const Index i = particles[p];
+                            around.forEach(cells[p], [&](std::uint32_t m) {
+                              const Index j = particles[m];
+                              const double cut = b.r[i] + b.r[j] + sk;
+                              if (j > i && (b.x[j] - b.x[i]).squaredNorm() < cut * cut) emit(p, j);
+                            });
+                          }
+                        });
     };
     std::vector<std::uint32_t> count(particles.size() + 1, 0);
-    parallelFor(
-        particles.size(), [&](std::size_t p) { visit(p, [&](Index) { ++count[p + 1]; }); }, 256);
+    forCandidates([&](std::size_t p, Index) { ++count[p + 1]; });
     for (std::size_t p = 0; p < particles.size(); ++p) count[p + 1] += count[p];
     c.i.resize(count.back()), c.j.resize(count.back());
-    parallelFor(
-        particles.size(),
-        [&](std::size_t p) {
-          std::uint32_t w = count[p];
-          visit(p, [&](Index j) { c.i[w] = particles[p], c.j[w] = j, ++w; });
-        },
-        256);
+    forCandidates([&](std::size_t p, Index j) { // count[p]: p's next pair
+      const std::uint32_t w = count[p]++;
+      c.i[w] = particles[p], c.j[w] = j;
+    });
   }
   // Large bodies: a direct test against every other body (once per rebuild, O(N) each).
   for (Index t : tools)
