@@ -65,12 +65,6 @@ inline double hertzCoefficient(double dist, double reach, double law) {
 }
 } // namespace
 
-Vec3 HertzLaw::pairForce(const Scene& s, const Vec3* x, std::size_t p) const {
-  const auto [reach, law] = pairLaw(s, p);
-  const Vec3 d = x[s.contacts.j[p]] - x[s.contacts.i[p]];
-  return hertzCoefficient(d.norm(), reach, law) * d;
-}
-
 namespace {
 // coef[p] = -4/3 E* sqrt(R*) d^(3/2) / |x_j - x_i| for the pairs [begin, end): the force on i is
 // coef[p] (x_j - x_i), on j its opposite. A free function over restrict pointers, like the bond
@@ -154,26 +148,18 @@ void HertzLaw::gather(const Scene& s, const State& st, Vec3* f) const {
   gatherCentralForces(c.byBody, c.i.data(), c.j.data(), coef_.data(), st.x, f, s.bodies.size());
 }
 
-// Once per step, and only when an engine reads them: the pair forces at the committed state.
-void HertzLaw::fillCommitted(Scene& s) const {
+// Once per step, and only when an engine reads them: the pair forces at the committed state,
+// through the vectorised pass (coef_ of the step's last evaluation is not read any more).
+void HertzLaw::fillCommitted(Scene& s) {
   if (!s.contactForcesWanted()) return;
-  const auto& c = s.contacts;
-  const Vec3* x = s.bodies.x.data();
-  const bool cached = lawsOfRebuild_ == c.rebuilds && lawOf_.size() == c.size();
   auto& out = s.committedPairForces();
   if (plastic_.enabled()) return plastic_.addPairForces(s, out);
+  const auto& c = s.contacts;
+  const Vec3* x = s.bodies.x.data();
+  coef_.resize(c.size());
+  fillHertzCoefficients(s, State{x, s.bodies.v.data(), s.time});
   parallelFor(
-      c.size(),
-      [&](std::size_t p) {
-        if (!cached) {
-          out[p] += pairForce(s, x, p);
-          return;
-        }
-        const Vec3 d = x[c.j[p]] - x[c.i[p]];
-        const PairLaw& l = laws_[lawOf_[p]];
-        out[p] += hertzCoefficient(d.norm(), l.reach, l.coef) * d;
-      },
-      4096);
+      c.size(), [&](std::size_t p) { out[p] += coef_[p] * (x[c.j[p]] - x[c.i[p]]); }, 4096);
 }
 
 void HertzLaw::addStiffness(const Scene& s, std::vector<double>& rowSum) const {

@@ -52,9 +52,8 @@ public:
 
 private:
   PairLaw pairLaw(const Scene& s, std::size_t pair) const;
-  Vec3 pairForce(const Scene& s, const Vec3* x, std::size_t pair) const; // on the pair's i
   double eStar(const Scene& s, std::size_t pair) const;
-  void fillCommitted(Scene& s) const;
+  void fillCommitted(Scene& s);
   void indexPairLaws(const Scene& s); // laws_ and lawOf_ for the current contact list
   void fillHertzCoefficients(const Scene& s, const State& st); // eq. 4.6 into coef_
   void gather(const Scene& s, const State& st, Vec3* f) const; // coef_ into forces per body
