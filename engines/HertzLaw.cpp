@@ -4,6 +4,7 @@
 #include "core/Parallel.hpp"
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
+#include "core/VectorClones.hpp"
 #include "engines/Collider.hpp"
 #include <algorithm>
 #include <cmath>
@@ -68,13 +69,13 @@ inline double hertzCoefficient(double dist, double reach, double law) {
 namespace {
 // coef[p] = -4/3 E* sqrt(R*) d^(3/2) / |x_j - x_i| for the pairs [begin, end): the force on i is
 // coef[p] (x_j - x_i), on j its opposite. A free function over restrict pointers, like the bond
-// pass, so that g++ vectorises it (out of line: inlined, the restricts are lost).
-[[gnu::noinline]] void hertzCoefficients(std::size_t begin, std::size_t end,
-                                         const double* __restrict x, const Index* __restrict ci,
-                                         const Index* __restrict cj,
-                                         const std::uint32_t* __restrict lawOf,
-                                         const HertzLaw::PairLaw* __restrict laws,
-                                         double* __restrict coef) {
+// pass, so that g++ vectorises it (out of line: inlined, the restricts are lost), at the CPU's
+// width (core/VectorClones.hpp).
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void
+hertzCoefficients(std::size_t begin, std::size_t end, const double* __restrict x,
+                  const Index* __restrict ci, const Index* __restrict cj,
+                  const std::uint32_t* __restrict lawOf, const HertzLaw::PairLaw* __restrict laws,
+                  double* __restrict coef) {
   for (std::size_t p = begin; p < end; ++p) {
     const Index i = 3 * ci[p], j = 3 * cj[p];
     const double dx = x[j] - x[i], dy = x[j + 1] - x[i + 1], dz = x[j + 2] - x[i + 2];

@@ -2,6 +2,7 @@
 #include "core/Json.hpp"
 #include "core/Parallel.hpp"
 #include "core/Scene.hpp"
+#include "core/VectorClones.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -27,10 +28,11 @@ double overlapRatio(const Bodies& b, const Contacts& c, std::size_t p) {
 
 // ratio[p - begin] = d / R* of the pairs [begin, end), overlapRatio's operations for an
 // overlapping pair (0 otherwise). A free function over restrict pointers, like the Hertz force
-// pass, so that g++ vectorises it.
-[[gnu::noinline]] void overlapRatios(std::size_t begin, std::size_t end, const double* __restrict x,
-                                     const double* __restrict r, const Index* __restrict ci,
-                                     const Index* __restrict cj, double* __restrict ratio) {
+// pass, so that g++ vectorises it at the CPU's width.
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void
+overlapRatios(std::size_t begin, std::size_t end, const double* __restrict x,
+              const double* __restrict r, const Index* __restrict ci, const Index* __restrict cj,
+              double* __restrict ratio) {
   for (std::size_t p = begin; p < end; ++p) {
     const Index i = 3 * ci[p], j = 3 * cj[p];
     const double dx = x[j] - x[i], dy = x[j + 1] - x[i + 1], dz = x[j + 2] - x[i + 2];
