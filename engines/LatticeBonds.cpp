@@ -30,16 +30,23 @@ bondCoefficients(int n, const double* __restrict x, const double* __restrict y,
   }
 }
 
-// f[i] += coef[i] (x_{i + offset} - x_i) for the sites [0, n) of a row chunk: one direction of the
-// per-site sum (the general path's gather, operation for operation).
+// f[i] = sum over the 26 bonds e of site i, in the order e, of coef[e][i] (x_{i + offset[e]} -
+// x_i), for the sites [0, n) of a row chunk: the general path's per-body gather, operation for
+// operation. The bond loop is unrolled, so each site's sums stay in registers across its bonds.
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
-addBonds(int n, const double* __restrict x, const double* __restrict y, const double* __restrict z,
-         std::ptrdiff_t offset, const double* __restrict coef, double* __restrict fx,
-         double* __restrict fy, double* __restrict fz) {
+sumBonds(int n, const double* __restrict x, const double* __restrict y, const double* __restrict z,
+         const std::ptrdiff_t* __restrict offset, const double* const* __restrict coef,
+         double* __restrict fx, double* __restrict fy, double* __restrict fz) {
   for (int i = 0; i < n; ++i) {
-    fx[i] += coef[i] * (x[i + offset] - x[i]);
-    fy[i] += coef[i] * (y[i + offset] - y[i]);
-    fz[i] += coef[i] * (z[i + offset] - z[i]);
+    double sx = 0, sy = 0, sz = 0;
+#pragma GCC unroll 26
+    for (int e = 0; e < 2 * LatticeBonds::kForward; ++e) {
+      const double c = coef[e][i];
+      sx += c * (x[i + offset[e]] - x[i]);
+      sy += c * (y[i + offset[e]] - y[i]);
+      sz += c * (z[i + offset[e]] - z[i]);
+    }
+    fx[i] = sx, fy[i] = sy, fz[i] = sz;
   }
 }
 
@@ -233,16 +240,19 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
             for (int c = 0; c < nx; c += kChunk) {
               const int n = std::min(kChunk, nx - c);
               const std::ptrdiff_t inPlane = 1 + c + row * (iy + 1), p = first + inPlane;
-              double fx[kChunk] = {}, fy[kChunk] = {}, fz[kChunk] = {};
               // Ascending bond index per site: bonds from backward neighbours (held by the
               // neighbour, the farthest first), then the site's own forward bonds.
-              for (int d = kForward - 1; d >= 0; --d) {
+              std::array<std::ptrdiff_t, 2 * kForward> offset;
+              std::array<const double*, 2 * kForward> coef;
+              for (int d = 0; d < kForward; ++d) {
                 const std::ptrdiff_t dz = dz_[d]; // 1: held by the plane below
-                const double* coef = coefOf(Z - dz, d) + inPlane - (offset_[d] - dz * plane);
-                addBonds(n, xs + p, ys + p, zs + p, -offset_[d], coef, fx, fy, fz);
+                const int back = kForward - 1 - d, forward = kForward + d;
+                offset[back] = -offset_[d], offset[forward] = offset_[d];
+                coef[back] = coefOf(Z - dz, d) + inPlane - (offset_[d] - dz * plane);
+                coef[forward] = coefOf(Z, d) + inPlane;
               }
-              for (int d = 0; d < kForward; ++d)
-                addBonds(n, xs + p, ys + p, zs + p, offset_[d], coefOf(Z, d) + inPlane, fx, fy, fz);
+              double fx[kChunk], fy[kChunk], fz[kChunk];
+              sumBonds(n, xs + p, ys + p, zs + p, offset.data(), coef.data(), fx, fy, fz);
               for (auto q = rowStart_[r]; q < rowStart_[r + 1]; ++q) {
                 const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(site_[q]) - p;
                 if (i >= 0 && i < n)
