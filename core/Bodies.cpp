@@ -25,25 +25,18 @@ void Bodies::reserve(std::size_t n) {
   material.reserve(n), blocked.reserve(n), group.reserve(n), id.reserve(n);
 }
 
-std::vector<Index> Bodies::tools() const {
-  std::vector<Index> t;
-  for (std::size_t k = 0; k < size(); ++k)
-    if (group[k] != BodyGroup::Particle) t.push_back(static_cast<Index>(k));
-  return t;
-}
-
-Index Bodies::unique(BodyGroup g, const std::string& user) const {
+Index Bodies::unique(GroupId g, const std::string& user) const {
   Index found = -1;
+  const std::string& name = groups.name(g);
   for (std::size_t k = 0; k < size(); ++k) {
     if (group[k] != g) continue;
     if (found >= 0)
-      throw ConfigError(user + ": the scene has several bodies of group " + groupName(g) +
-                        "; keep one");
+      throw ConfigError(user + ": the scene has several bodies of group " + name + "; keep one");
     found = static_cast<Index>(k);
   }
   if (found < 0)
-    throw ConfigError(user + ": the scene has no body of group " + groupName(g) +
-                      " (add a [sphere.NAME] with group = " + groupName(g) + ")");
+    throw ConfigError(user + ": the scene has no body of group " + name +
+                      " (add a [sphere.NAME] with group = " + name + ")");
   return found;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 // Structure-of-arrays storage for all spherical bodies (particles, indenter, projectile).
+#include "core/BodyGroups.hpp"
 #include "core/Types.hpp"
 #include <string>
 #include <vector>
@@ -11,8 +12,8 @@ struct BodySpec {
   double mass = 0, radius = 0;
   std::int32_t material = 0;
   std::uint8_t blocked = kFreeDof;
-  BodyGroup group = BodyGroup::Particle;
-  BodyId id = -1; // -1: next free id
+  GroupId group = 0; // of the scene's BodyGroups (0: particle by default)
+  BodyId id = -1;    // -1: next free id
 };
 
 struct Bodies {
@@ -22,17 +23,18 @@ struct Bodies {
   std::vector<double> m, r; // mass, radius
   std::vector<std::int32_t> material;
   std::vector<std::uint8_t> blocked; // BlockedDof bits
-  std::vector<BodyGroup> group;
+  std::vector<GroupId> group;        // into groups
   std::vector<BodyId> id;
   BodyId nextId = 0; // above every id so far: the id of a body added without one
+  BodyGroups groups; // the scene's declared groups ([groups])
 
   std::size_t size() const { return x.size(); }
   Index add(const BodySpec& s);
   void reserve(std::size_t n);
-  // Indices of bodies that are not microstructure particles (indenter, projectile, ...).
-  std::vector<Index> tools() const;
+  // A body of a tool group (indenter, projectile): large, tested against every body.
+  bool isTool(Index k) const { return groups.isTool(group[k]); }
   // The one body of group g; ConfigError naming `user` if there is none or more than one.
-  Index unique(BodyGroup g, const std::string& user) const;
+  Index unique(GroupId g, const std::string& user) const;
 };
 
 } // namespace spall

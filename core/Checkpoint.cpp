@@ -43,6 +43,13 @@ void read(StateReader& r, RuptureEvent& e) {
 
 namespace {
 
+// By GroupId: 1 for a tool group.
+std::vector<std::uint8_t> groupKinds(const BodyGroups& g) {
+  std::vector<std::uint8_t> k;
+  for (std::size_t i = 0; i < g.size(); ++i) k.push_back(g.isTool(static_cast<GroupId>(i)));
+  return k;
+}
+
 void saveScene(StateWriter& w, const Scene& s) {
   const Bodies& b = s.bodies;
   const Bonds& bd = s.bonds;
@@ -50,6 +57,7 @@ void saveScene(StateWriter& w, const Scene& s) {
   std::vector<std::uint64_t> rng(s.rng.state(), s.rng.state() + 4);
   w.put(s.stepIndex, s.time, s.dt, rng, s.stopReason());
   w.put(b.x, b.v, b.f, b.x0, b.m, b.r, b.material, b.blocked, b.group, b.id);
+  w.put(b.groups.names(), groupKinds(b.groups));
   w.put(bd.i, bd.j, bd.b0, bd.intact);
   w.put(c.i, c.j, c.byBody.start, c.byBody.entry, c.rebuilds);
   w.put(s.ruptures);
@@ -132,6 +140,12 @@ void Checkpoint::restore(Scene& s) const {
   s.rng.restore(rng.data());
   if (!stop.empty()) s.requestStop(stop);
   r.get(b.x, b.v, b.f, b.x0, b.m, b.r, b.material, b.blocked, b.group, b.id);
+  std::vector<std::string> groupNames;
+  std::vector<std::uint8_t> kinds;
+  r.get(groupNames, kinds);
+  if (groupNames != b.groups.names() || kinds != groupKinds(b.groups))
+    throw ConfigError(where + " has other body groups than the scene built from its "
+                              "configuration ([groups])");
   r.get(bd.i, bd.j, bd.b0, bd.intact);
   if (b.size() != nBodies || bd.size() != nBonds)
     throw ConfigError(where + " holds " + std::to_string(b.size()) + " bodies and " +

@@ -13,7 +13,7 @@ namespace spall {
 
 class Scene;
 
-inline constexpr std::uint32_t kCheckpointFormat = 2;
+inline constexpr std::uint32_t kCheckpointFormat = 3; // 2: no break steps; 3: body groups
 
 struct Checkpoint {
   std::string path;

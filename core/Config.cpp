@@ -262,6 +262,35 @@ std::vector<std::string> Config::words(const std::string& key, const std::string
   return splitWords(take(key, def, doc, "words").value_or(def));
 }
 
+GroupId Config::group(const std::string& key, const std::string& def, const BodyGroups& groups,
+                      const std::string& doc) {
+  const std::string v = take(key, def, doc, "group", "", groups.names()).value_or(def);
+  const auto g = groups.find(v);
+  if (!g) fail(key, groups.unknown(v));
+  return *g;
+}
+
+std::vector<std::uint8_t> Config::groupSet(const std::string& key, const std::string& def,
+                                           const BodyGroups& groups, const std::string& doc) {
+  std::vector<std::uint8_t> in(groups.size(), 0);
+  for (const auto& w :
+       splitWords(take(key, def, doc, "groups", "", groups.names()).value_or(def))) {
+    if (w == "all") {
+      std::fill(in.begin(), in.end(), 1);
+      continue;
+    }
+    const auto g = groups.find(w);
+    if (!g) fail(key, groups.unknown(w));
+    in[*g] = 1;
+  }
+  return in;
+}
+
+const BodyGroups& Params::groups() const {
+  static const BodyGroups defaults;
+  return groups_ ? *groups_ : defaults;
+}
+
 Vec3 Config::vec3(const std::string& key, const Vec3& def, const std::string& doc) {
   const std::string defText =
       numberText(def.x()) + " " + numberText(def.y()) + " " + numberText(def.z());

@@ -3,6 +3,7 @@
 // "--set section.key=value" overrides. Every value is read through a typed getter that checks it
 // and records the value used; keys nobody read are reported as unknown (a typo must not be
 // silently ignored). All errors are ConfigError with one line naming the origin (file:line).
+#include "core/BodyGroups.hpp"
 #include "core/Types.hpp"
 #include <limits>
 #include <map>
@@ -63,6 +64,12 @@ public:
                                  const std::string& doc);
   // A number or the word "auto" (returns nullopt for auto).
   std::optional<double> realOrAuto(const std::string& key, Range r, const std::string& doc);
+  // A body group declared in `groups`, by name.
+  GroupId group(const std::string& key, const std::string& def, const BodyGroups& groups,
+                const std::string& doc);
+  // Body groups by name (words, or "all"); the result is indexed by GroupId: 1 for a named group.
+  std::vector<std::uint8_t> groupSet(const std::string& key, const std::string& def,
+                                     const BodyGroups& groups, const std::string& doc);
 
   // Throws for the first key that no getter has read.
   void checkAllUsed() const;
@@ -73,7 +80,7 @@ public:
     std::string key, def, doc;
     std::string type;                 // real, integer, boolean, text, choice, vec3, words, ...
     std::string range;                // e.g. "> 0" (numbers), empty if any value
-    std::vector<std::string> choices; // choice only
+    std::vector<std::string> choices; // choice; group and groups: the declared groups
     std::string unit;                 // the first "[...]" of doc, e.g. "m", "-"; empty if none
     bool required = false;
   };
@@ -97,9 +104,11 @@ private:
 };
 
 // A view of one section: engine "bond_force" reads "bond_force.lambda" as p.choice("lambda", ...).
+// Body-group keys are checked against the scene's declared groups (the defaults without a scene).
 class Params {
 public:
-  Params(Config& c, std::string section) : c_(c), s_(std::move(section)) {}
+  Params(Config& c, std::string section, const BodyGroups* groups = nullptr)
+      : c_(c), s_(std::move(section)), groups_(groups) {}
   Config& config() { return c_; }
   const std::string& section() const { return s_; }
   std::string key(const std::string& k) const { return s_ + "." + k; }
@@ -132,13 +141,22 @@ public:
   std::optional<double> realOrAuto(const std::string& k, Range r, const std::string& doc) {
     return c_.realOrAuto(key(k), r, doc);
   }
+  GroupId group(const std::string& k, const std::string& def, const std::string& doc) {
+    return c_.group(key(k), def, groups(), doc);
+  }
+  std::vector<std::uint8_t> groupSet(const std::string& k, const std::string& def,
+                                     const std::string& doc) {
+    return c_.groupSet(key(k), def, groups(), doc);
+  }
   [[noreturn]] void fail(const std::string& k, const std::string& what) const {
     c_.fail(key(k), what);
   }
 
 private:
+  const BodyGroups& groups() const;
   Config& c_;
   std::string s_;
+  const BodyGroups* groups_;
 };
 
 } // namespace spall

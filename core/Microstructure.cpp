@@ -78,6 +78,7 @@ LatticeReport buildLattice(Scene& scene, const LatticeSpec& spec, BodyId firstId
         p.mass = mass;
         p.radius = rep.radius;
         p.material = spec.material;
+        p.group = spec.group;
         p.id = firstId + static_cast<BodyId>(s);
         bodyOf[s] = b.add(p);
       }

@@ -18,6 +18,7 @@ struct LatticeSpec {
   std::uint64_t seed = 1;             // deletion permutation seed
   std::int32_t material = 0;
   bool bonds = true;
+  GroupId group = 0; // of every particle
 };
 
 struct LatticeReport {

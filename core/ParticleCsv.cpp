@@ -109,7 +109,8 @@ ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
   ParticleCsvReport rep;
   const std::size_t first = scene.bodies.size();
   std::vector<int> lines; // file line of each sphere, for messages
-  const bool hasId = col.count("id") != 0;
+  const bool hasId = col.count("id") != 0, hasGroup = col.count("group") != 0;
+  const BodyGroups& groups = scene.bodies.groups;
   std::unordered_map<BodyId, int> idLine; // id -> file line (0: a body from elsewhere)
   if (hasId)
     for (std::size_t k = 0; k < first; ++k) idLine[scene.bodies.id[k]] = 0;
@@ -145,6 +146,15 @@ ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
                         " gives a mass that is not finite");
     if (v[8] != 0) b.blocked = kBlockAll, b.v.setZero(), ++rep.fixed;
     if (hasId) b.id = readId(cells, col["id"], spec.path, ln, idLine);
+    b.group = spec.group;
+    if (hasGroup) {
+      const std::string name = col["group"] < cells.size() ? cells[col["group"]] : "";
+      const auto g = groups.find(name);
+      if (!g)
+        throw ConfigError(spec.path + ":" + std::to_string(ln) +
+                          ": column 'group': " + groups.unknown(name));
+      b.group = *g;
+    }
     scene.bodies.add(b);
     lines.push_back(ln);
     ++rep.particles;

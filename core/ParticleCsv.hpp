@@ -2,7 +2,8 @@
 // Spheres from a CSV file (packings made elsewhere): header with columns
 // x,y,z,vx,vy,vz,radius,material,fixed (any order; extra columns ignored), SI units. An optional
 // id column is kept as the body id (non-negative integers, unique among all bodies); without it,
-// bodies are numbered on from the highest id so far.
+// bodies are numbered on from the highest id so far. An optional group column names each
+// sphere's body group (declared in [groups]); without it, every sphere is of spec.group.
 #include "core/Scene.hpp"
 #include <string>
 
@@ -12,6 +13,7 @@ struct ParticleCsvSpec {
   std::string path;
   double bondDistance = 0; // bond every pair closer than this centre distance [m]; 0: no bonds
   bool cubeMass = false;   // mass rho (2r)^3 like lattice cells, instead of a solid sphere
+  GroupId group = 0;       // of spheres without a group column
 };
 
 struct ParticleCsvReport {

@@ -19,7 +19,7 @@ Index placeTouching(Scene& scene, Index tool, const Vec3& direction, double gap)
   double best = std::numeric_limits<double>::infinity();
   Index hit = -1;
   for (std::size_t k = 0; k < b.size(); ++k) {
-    if (static_cast<Index>(k) == tool || b.group[k] != BodyGroup::Particle) continue;
+    if (static_cast<Index>(k) == tool || b.isTool(static_cast<Index>(k))) continue;
     const Vec3 w = b.x[k] - c;
     const double along = w.dot(d), reach = b.r[tool] + b.r[k];
     const double perp2 = w.squaredNorm() - along * along;

@@ -9,7 +9,7 @@
 namespace spall {
 
 Projectile readProjectile(Config& c, const Scene& s, const LatticeSpec& box) {
-  Params p(c, "projectile");
+  Params p(c, "projectile", &s.bodies.groups);
   const double speed =
       p.real("speed", 100, Range::positive(), "impact speed [m/s] (docs/model.md §8)");
   const double angleDeg =
@@ -23,6 +23,7 @@ Projectile readProjectile(Config& c, const Scene& s, const LatticeSpec& box) {
                             "clearance between projectile and surface at the start [m]");
   const auto material = p.integer("material", 1, Range::closed(0, double(s.materials.size()) - 1),
                                   "material id of the projectile");
+  const GroupId group = p.group("group", "projectile", "body group of the projectile");
 
   // docs/model.md §8, thesis 4.1.2: box side >= 3 projectile diameters, thickness 2-3 diameters.
   const double side = std::min(box.size.x(), box.size.y()), thick = box.size.z();
@@ -49,7 +50,7 @@ Projectile readProjectile(Config& c, const Scene& s, const LatticeSpec& box) {
   b.v = speed * dir;
   b.radius = radius;
   b.material = static_cast<std::int32_t>(material);
-  b.group = BodyGroup::Projectile;
+  b.group = group;
   b.mass = solidSphereMass(s.material(b.material).rho, radius);
 
   char note[160];

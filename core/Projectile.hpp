@@ -4,7 +4,7 @@
 //   speed  [m/s], angle [deg] between the trajectory and the surface plane (90: head-on; below
 //   90 it also moves along +x), radius [m] or auto (diameter = min(side / 3, thickness / 2) of
 //   the box), gap [m] (clearance after the placement onto the first particle in its path),
-//   material (id).
+//   material (id), group (its body group, default projectile).
 // ([impact] is the section's old name and still accepted.)
 #include "core/Config.hpp"
 #include "core/Microstructure.hpp"

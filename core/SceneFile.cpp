@@ -37,6 +37,21 @@ void readMaterials(Config& c, Scene& s) {
 }
 
 namespace {
+// [groups]: every generator and engine after it names groups from these.
+void readGroups(Config& c, Scene& s) {
+  Params p(c, "groups");
+  const auto particles =
+      p.words("particles", "particle", "body groups of sample particles (binned by the collider)");
+  const auto tools = p.words("tools", "indenter projectile",
+                             "body groups of tools: large bodies (indenter, projectile) tested "
+                             "against every body, placed onto the sample");
+  try {
+    s.bodies.groups = BodyGroups(particles, tools);
+  } catch (const ConfigError& e) {
+    p.fail(c.has("groups.tools") ? "tools" : "particles", e.what());
+  }
+}
+
 std::string brief(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", x);
@@ -70,7 +85,7 @@ struct SphereSpec {
 };
 
 SphereSpec readSphere(Config& c, const Scene& s, const std::string& section) {
-  Params p(c, section);
+  Params p(c, section, &s.bodies.groups);
   SphereSpec out;
   out.name = section.substr(section.find('.') + 1);
   BodySpec& b = out.body;
@@ -80,8 +95,7 @@ SphereSpec readSphere(Config& c, const Scene& s, const std::string& section) {
   b.v = p.vec3("velocity", Vec3::Zero(), "initial velocity [m/s]");
   b.material = static_cast<std::int32_t>(
       p.integer("material", 0, Range::closed(0, double(s.materials.size()) - 1), "material id"));
-  b.group = groupFromName(
-      p.choice("group", "indenter", {"indenter", "projectile", "particle"}, "body group"));
+  b.group = p.group("group", "indenter", "body group");
   b.blocked = blockedFrom(p);
   const double rho = s.material(b.material).rho;
   const auto mass =
@@ -98,7 +112,7 @@ SphereSpec readSphere(Config& c, const Scene& s, const std::string& section) {
 }
 
 LatticeSpec readLattice(Config& c, const Scene& s, std::uint64_t seed) {
-  Params p(c, "lattice");
+  Params p(c, "lattice", &s.bodies.groups);
   LatticeSpec L;
   L.origin = p.vec3("origin", Vec3::Zero(), "lower corner of the box [m]");
   L.size = p.vec3("size", L.size, "box Lx Ly Lz [m]");
@@ -119,17 +133,18 @@ LatticeSpec readLattice(Config& c, const Scene& s, std::uint64_t seed) {
   L.material = static_cast<std::int32_t>(
       p.integer("material", 0, Range::closed(0, double(s.materials.size()) - 1), "material id"));
   L.bonds = p.boolean("bonds", true, "bond every pair of the 26 lattice neighbours");
+  L.group = p.group("group", "particle", "body group of the particles");
   return L;
 }
 
 // An indenter or projectile whose radius exceeds the sample's lateral side only meets its edges
 // (a diameter somewhat above the side is usual for small indentation samples).
-void checkToolFitsBox(Config& c, const SphereSpec& t, const LatticeSpec& L) {
-  if (t.body.group == BodyGroup::Particle) return;
+void checkToolFitsBox(Config& c, const BodyGroups& g, const SphereSpec& t, const LatticeSpec& L) {
+  if (!g.isTool(t.body.group)) return;
   const double side = std::min(L.size.x(), L.size.y());
   if (t.body.radius > side)
     c.fail("sphere." + t.name + ".radius",
-           "radius " + brief(t.body.radius) + " m of this " + groupName(t.body.group) +
+           "radius " + brief(t.body.radius) + " m of this " + g.name(t.body.group) +
                " is larger than the [lattice] box (side " + brief(side) + " m)");
 }
 } // namespace
@@ -138,24 +153,26 @@ BuildReport buildScene(Config& c, Scene& s, std::uint64_t seed, const Registry& 
   // Every key is read and checked before the first body is built, so a misspelt section or key
   // is reported as such and not as a consequence of a default.
   readMaterials(c, s);
+  readGroups(c, s);
   std::optional<LatticeSpec> lattice;
   if (c.hasSection("lattice")) lattice = readLattice(c, s, seed);
   std::optional<ParticleCsvSpec> csv;
   if (c.hasSection("particles_csv")) {
-    Params p(c, "particles_csv");
+    Params p(c, "particles_csv", &s.bodies.groups);
     ParticleCsvSpec spec;
-    spec.path = p.text("file", "", "CSV with x,y,z,vx,vy,vz,radius,material,fixed");
+    spec.path = p.text("file", "", "CSV with x,y,z,vx,vy,vz,radius,material,fixed[,id,group]");
     spec.bondDistance = p.real("bond_distance", 0, Range::nonNegative(),
                                "bond pairs closer than this [m]; 0: none");
     spec.cubeMass = p.boolean("cube_mass", false,
                               "mass rho (2r)^3 (lattice convention) instead of a solid sphere");
+    spec.group = p.group("group", "particle", "body group of spheres without a group column");
     if (spec.path.empty()) p.fail("file", "missing file name");
     csv = spec;
   }
   std::vector<SphereSpec> spheres;
   for (const auto& sec : c.sectionsWithPrefix("sphere.")) {
     spheres.push_back(readSphere(c, s, sec));
-    if (lattice) checkToolFitsBox(c, spheres.back(), *lattice);
+    if (lattice) checkToolFitsBox(c, s.bodies.groups, spheres.back(), *lattice);
   }
   c.renameSection("impact", "projectile");
   std::optional<Projectile> projectile;
@@ -165,7 +182,7 @@ BuildReport buildScene(Config& c, Scene& s, std::uint64_t seed, const Registry& 
                         "radius and aim)");
     projectile = readProjectile(c, s, *lattice);
     for (const SphereSpec& sp : spheres)
-      if (sp.body.group == BodyGroup::Projectile || sp.name == "projectile")
+      if (sp.body.group == projectile->body.group || sp.name == "projectile")
         c.fail("sphere." + sp.name + ".radius",
                "a second projectile: the projectile is derived from [projectile] (old name "
                "[impact]); set its speed, angle, radius, gap or material there");
@@ -176,6 +193,13 @@ BuildReport buildScene(Config& c, Scene& s, std::uint64_t seed, const Registry& 
   c.checkAllUsed();
 
   BuildReport rep;
+  std::vector<std::string> names, tools; // GroupId order: the VTK group array's values
+  for (std::size_t g = 0; g < s.bodies.groups.size(); ++g) {
+    names.push_back(json::quote(s.bodies.groups.name(static_cast<GroupId>(g))));
+    if (s.bodies.groups.isTool(static_cast<GroupId>(g))) tools.push_back(names.back());
+  }
+  rep.summary["body_groups"] = json::array(names);
+  rep.summary["tool_groups"] = json::array(tools);
   if (lattice) {
     const LatticeReport geometry = latticeGeometry(*lattice);
     const double bonds = lattice->bonds ? 13.0 * static_cast<double>(geometry.sites) : 0.0;
@@ -238,7 +262,7 @@ void buildEngines(Config& c, Scene& s, const Registry& r) {
     throw ConfigError(
         "engines.list is empty: list the engines to run (see spall-run --list-engines)");
   for (const auto& e : list) {
-    Params p(c, e.label);
+    Params p(c, e.label, &s.bodies.groups);
     s.addEngine(r.create(e.type, p));
   }
   s.checkEngineOrder(); // here too, so --check finds a wrong order

@@ -1,8 +1,11 @@
 #pragma once
 // Builds a scene from a configuration (the scene-file format documented in README.md):
-//   [material.N]      material N (E nu rho gamma lambda); material.0 defaults to YSZ (docs/model.md
-//   §1) [lattice]         a bonded porous block (core/Microstructure) [particles_csv]   spheres
-//   from a CSV file (core/ParticleCsv) [sphere.NAME]     single spheres: indenter, projectile, ...
+//   [material.N]      material N (E nu rho gamma lambda); material.0 defaults to YSZ
+//                     (docs/model.md §1)
+//   [groups]          the body groups: particles = ..., tools = ... (core/BodyGroups.hpp)
+//   [lattice]         a bonded porous block (core/Microstructure)
+//   [particles_csv]   spheres from a CSV file (core/ParticleCsv)
+//   [sphere.NAME]     single spheres: indenter, projectile, ...
 //   [projectile]      a projectile aimed at the [lattice] box (core/Projectile.hpp)
 //   [engines] list    the ordered engine list; each engine's parameters in its own section
 #include "core/Config.hpp"

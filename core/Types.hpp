@@ -2,7 +2,6 @@
 // Basic numeric types shared by every part of spall. SI units everywhere inside the engine.
 #include <Eigen/Core>
 #include <cstdint>
-#include <string>
 
 namespace spall {
 
@@ -18,11 +17,5 @@ enum BlockedDof : std::uint8_t {
   kBlockZ = 4,
   kBlockAll = 7
 };
-
-// What a body is; engines use it to pick their targets (damper groups, tool bodies).
-enum class BodyGroup : std::uint8_t { Particle = 0, Indenter = 1, Projectile = 2 };
-
-const char* groupName(BodyGroup g);
-BodyGroup groupFromName(const std::string& name); // throws ConfigError
 
 } // namespace spall

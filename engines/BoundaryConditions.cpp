@@ -9,7 +9,10 @@ namespace spall {
 
 BoundaryConditions::BoundaryConditions(Params& p)
     : depthFactor_(p.real("depth", 1.0, Range::nonNegative(),
-                          "layer depth below the outermost centres, in particle radii [-]")) {
+                          "layer depth below the outermost centres, in particle radii [-]")),
+      groups_(p.groupSet("groups", "particle",
+                         "body groups of the sample: their box sets the faces, their outer layer "
+                         "is fixed")) {
   for (const auto& n : p.words("fix", "sides bottom",
                                "faces whose outer layer is fixed: xmin xmax ymin ymax zmin zmax, "
                                "sides (= x and y faces), bottom (= zmin), top (= zmax), none")) {
@@ -32,12 +35,12 @@ void BoundaryConditions::setup(Scene& s) {
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   double rmax = 0;
   for (std::size_t k = 0; k < b.size(); ++k)
-    if (b.group[k] == BodyGroup::Particle)
+    if (groups_[b.group[k]])
       lo = lo.cwiseMin(b.x[k]), hi = hi.cwiseMax(b.x[k]), rmax = std::max(rmax, b.r[k]);
   const double depth = depthFactor_ * rmax;
   fixed_ = 0;
   for (std::size_t k = 0; k < b.size(); ++k) {
-    if (b.group[k] != BodyGroup::Particle) continue;
+    if (!groups_[b.group[k]]) continue;
     bool fix = false;
     for (const auto& f : faces_) {
       const int axis = f[0] - 'x';

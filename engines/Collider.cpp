@@ -36,7 +36,7 @@ void Collider::rebuild(Scene& s) {
   std::vector<Index> particles, tools;
   double rmax = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    if (b.group[k] == BodyGroup::Particle)
+    if (!b.isTool(static_cast<Index>(k)))
       particles.push_back(static_cast<Index>(k)), rmax = std::max(rmax, b.r[k]);
     else
       tools.push_back(static_cast<Index>(k));
@@ -97,7 +97,7 @@ void Collider::rebuild(Scene& s) {
   for (Index t : tools)
     for (std::size_t k = 0; k < n; ++k) {
       const auto o = static_cast<Index>(k);
-      if (o == t || (b.group[k] != BodyGroup::Particle && o < t)) continue;
+      if (o == t || (b.isTool(o) && o < t)) continue;
       const double cut = b.r[t] + b.r[k] + skin_;
       if ((b.x[k] - b.x[t]).squaredNorm() < cut * cut)
         c.i.push_back(std::min(o, t)), c.j.push_back(std::max(o, t));

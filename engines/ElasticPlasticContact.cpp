@@ -67,8 +67,8 @@ ElasticPlasticContact::ElasticPlasticContact(Params& p, EStarOfPair eStar)
                  "elastic_plastic: the mean contact pressure a contact cannot exceed, the "
                  "Meyer hardness of dense YSZ (HV10 1250 at 6.05 g/cm^3; docs/model.md §4) [Pa]")),
       allPairs_(p.choice("plastic_pairs", "all", {"all", "tool_particle"},
-                         "elastic_plastic: the pairs that may yield: all, or only pairs with an "
-                         "indenter or projectile (the others stay Hertz)") == "all") {}
+                         "elastic_plastic: the pairs that may yield: all, or only pairs with a "
+                         "body of a tool group, groups.tools (the others stay Hertz)") == "all") {}
 
 namespace {
 std::uint64_t pairKey(Index i, Index j) {
@@ -92,7 +92,7 @@ void ElasticPlasticContact::refresh(const Scene& s) const {
       c.size(),
       [&](std::size_t p) {
         const Index i = c.i[p], j = c.j[p];
-        const bool tool = b.group[i] != BodyGroup::Particle || b.group[j] != BodyGroup::Particle;
+        const bool tool = b.isTool(i) || b.isTool(j);
         reach_[p] = b.r[i] + b.r[j];
         laws_[p] = {eStar_(s, p), b.r[i] * b.r[j] / (b.r[i] + b.r[j]),
                     allPairs_ || tool ? pY_ : 0.0};

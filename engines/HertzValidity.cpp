@@ -75,8 +75,7 @@ void HertzValidity::observe(Scene& s) {
   if (toolPairsOf_ != std::pair{c.rebuilds, c.size()}) {
     toolPairs_.clear();
     for (std::size_t p = 0; p < c.size(); ++p)
-      if (b.group[c.i[p]] != BodyGroup::Particle || b.group[c.j[p]] != BodyGroup::Particle)
-        toolPairs_.push_back(p);
+      if (b.isTool(c.i[p]) || b.isTool(c.j[p])) toolPairs_.push_back(p);
     toolPairsOf_ = {c.rebuilds, c.size()};
   }
   // Fixed chunks, combined in order with a strict '>': the first largest pair wins, as serially.

@@ -11,7 +11,15 @@
 namespace spall {
 
 ImpactRecorder::ImpactRecorder(Params& p)
-    : PeriodicRecorder(p, 100, "rows of impact.csv (peaks are tracked every step)") {}
+    : PeriodicRecorder(p, 100, "rows of impact.csv (peaks are tracked every step)"),
+      projectileGroup_(
+          p.group("projectile", "projectile", "body group of the projectile (one body)")),
+      sample_(p.groupSet("groups", "particle",
+                         "body groups of the sample (its surface, kinetic energy and crater)")) {}
+
+bool ImpactRecorder::isSample(const Scene& s, std::size_t k) const {
+  return sample_[s.bodies.group[k]] != 0;
+}
 
 void ImpactRecorder::open(Scene& s) {
   // The contact force and the validity monitor come from the scene.
@@ -19,11 +27,11 @@ void ImpactRecorder::open(Scene& s) {
     throw ConfigError(label() + " records the contact validity monitor (overlap / R*): add a "
                                 "contact law that publishes it (hertz_law) to engines.list");
   const Bodies& b = s.bodies;
-  projectile_ = b.unique(BodyGroup::Projectile, label());
+  projectile_ = b.unique(projectileGroup_, label());
   surface_ = -std::numeric_limits<double>::infinity();
   bottom_ = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < b.size(); ++k) {
-    if (b.group[k] != BodyGroup::Particle) continue;
+    if (!isSample(s, k)) continue;
     surface_ = std::max(surface_, b.x[k].z() + b.r[k]);
     bottom_ = std::min(bottom_, b.x[k].z() - b.r[k]);
   }
@@ -50,7 +58,7 @@ double ImpactRecorder::touchLevel(const Scene& s) const {
   const Vec3 d = v.normalized();
   double first = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < b.size(); ++k) {
-    if (b.group[k] != BodyGroup::Particle) continue;
+    if (!isSample(s, k)) continue;
     const Vec3 w = b.x[k] - c;
     const double along = w.dot(d), reach = rp + b.r[k];
     const double perp2 = w.squaredNorm() - along * along;
@@ -82,7 +90,7 @@ void ImpactRecorder::record(const Scene& s) {
   const Bodies& b = s.bodies;
   double keParticles = 0; // serial, fixed order: thread-count independent
   for (std::size_t k = 0; k < b.size(); ++k)
-    if (b.group[k] == BodyGroup::Particle) keParticles += 0.5 * b.m[k] * b.v[k].squaredNorm();
+    if (isSample(s, k)) keParticles += 0.5 * b.m[k] * b.v[k].squaredNorm();
   const Vec3 &x = b.x[projectile_], &v = b.v[projectile_];
   csv_.row({static_cast<double>(s.stepIndex), s.time, x.x(), x.y(), x.z(), v.x(), v.y(), v.z(),
             lastForce_.x(), lastForce_.y(), lastForce_.z(), penetration(s),
@@ -108,7 +116,7 @@ void ImpactRecorder::close(Scene& s) {
   double deepest = -std::numeric_limits<double>::infinity(), sum = 0;
   res_.craterParticles = 0;
   for (std::size_t k = 0; k < b.size(); ++k) {
-    if (b.group[k] != BodyGroup::Particle || b.x0[k].z() <= surface_ - 2 * b.r[k]) continue;
+    if (!isSample(s, k) || b.x0[k].z() <= surface_ - 2 * b.r[k]) continue;
     if ((b.x0[k] - impactPoint_).head<2>().norm() > rp) continue;
     const double down = b.x0[k].z() - b.x[k].z();
     deepest = std::max(deepest, down);

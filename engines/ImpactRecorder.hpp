@@ -66,6 +66,9 @@ private:
   void track(const Scene& s);           // every step: peaks and contact times
   double touchLevel(const Scene& s) const;
   double penetration(const Scene& s) const;
+  bool isSample(const Scene& s, std::size_t k) const;
+  GroupId projectileGroup_;
+  std::vector<std::uint8_t> sample_; // by GroupId
   CsvSeries csv_;
   Index projectile_ = -1;
   double surface_ = 0, bottom_ = 0; // initial top and bottom of the particles [m]

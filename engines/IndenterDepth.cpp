@@ -7,7 +7,8 @@
 namespace spall {
 
 IndenterDepth::IndenterDepth(Params& p)
-    : depthMax_(p.real("depth_max", 20e-9, Range::positive(), "maximum depth [m]")),
+    : IndenterDrive(p),
+      depthMax_(p.real("depth_max", 20e-9, Range::positive(), "maximum depth [m]")),
       rate_(p.real("rate", 1.0, Range::positive(), "indentation and retraction rate [m/s]")),
       maxHold_(p.real("max_hold_time", 4e-9, Range::nonNegative(), "hold at depth_max [s]")),
       dir_(p.vec3("direction", Vec3(0, 0, -1), "indentation direction, along an axis")) {
@@ -22,7 +23,7 @@ IndenterDepth::IndenterDepth(Params& p)
 
 void IndenterDepth::setup(Scene& s) {
   indenterDrive(s, label()); // the only drive
-  ind_ = s.bodies.unique(BodyGroup::Indenter, label());
+  ind_ = findIndenter(s, label());
   s.bodies.blocked[ind_] |= static_cast<std::uint8_t>(1u << axis_);
   prescribeVelocity(s);
 }

@@ -4,6 +4,13 @@
 
 namespace spall {
 
+IndenterDrive::IndenterDrive(Params& p)
+    : group_(p.group("indenter", "indenter", "body group of the indenter (one body)")) {}
+
+Index IndenterDrive::findIndenter(const Scene& s, const std::string& user) const {
+  return s.bodies.unique(group_, user);
+}
+
 double IndenterDrive::depth(const Scene& s) const {
   const Index k = indenter();
   return (s.bodies.x[k] - s.bodies.x0[k]).dot(direction());

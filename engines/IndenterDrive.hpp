@@ -2,6 +2,7 @@
 // What the P-h recorder and the indentation stop read from the engine that drives the indenter,
 // docs/model.md §9: indenter_load (force schedule P(t)) or indenter_depth (depth schedule h(t)).
 // A scene has exactly one.
+#include "core/Config.hpp"
 #include "core/Types.hpp"
 #include <string>
 
@@ -11,7 +12,7 @@ class Scene;
 
 class IndenterDrive {
 public:
-  virtual Index indenter() const = 0;        // the unique body of group "indenter"
+  virtual Index indenter() const = 0;        // the one body of the group `indenter` names
   virtual const Vec3& direction() const = 0; // unit, into the sample
   virtual double
   load(const Scene&) const = 0;               // ph.csv's load: the applied P(t) or the reaction [N]
@@ -26,7 +27,13 @@ public:
   virtual void hold(Scene& s);
 
 protected:
+  explicit IndenterDrive(Params& p); // reads `indenter`, the indenter's body group
   ~IndenterDrive() = default;
+  // The one body of that group (at setup); ConfigError naming `user` otherwise.
+  Index findIndenter(const Scene& s, const std::string& user) const;
+
+private:
+  GroupId group_;
 };
 
 // The scene's one indenter drive; ConfigError naming `user` if there is none or more than one.

@@ -37,7 +37,7 @@ double LoadSchedule::load(double t) const {
 // docs/model.md §9: the indenter oscillates on its contact stiffness with a period of about 1.7 ns
 // at 2 mN, and local damping removes about 60 % of the amplitude per half period, so each ramp is
 // about one period and each hold about 1.5 periods.
-IndenterLoad::IndenterLoad(Params& p) {
+IndenterLoad::IndenterLoad(Params& p) : IndenterDrive(p) {
   schedule_.pMax = p.real("p_max", 2e-3, Range::positive(), "maximum load P_max [N]");
   schedule_.increments = static_cast<int>(
       p.integer("increments", 4, Range::closed(1, 1e6), "loading increments to p_max"));
@@ -92,7 +92,7 @@ double IndenterLoad::load(const Scene& s) const {
 
 void IndenterLoad::setup(Scene& s) {
   indenterDrive(s, label()); // the only drive
-  indenter_ = s.bodies.unique(BodyGroup::Indenter, label());
+  indenter_ = findIndenter(s, label());
   if (!steps_) return;
   const auto* integrator = s.find<Integrator>();
   const auto dt = integrator ? integrator->givenStep() : std::nullopt;

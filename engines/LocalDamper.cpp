@@ -7,10 +7,8 @@
 namespace spall {
 
 LocalDamper::LocalDamper(Params& p)
-    : alpha_(p.real("alpha", 0.7, Range::halfOpen(0, 1), "damping coefficient alpha [-]")) {
-  for (const auto& g : p.words("groups", "particle indenter", "body groups that are damped"))
-    damps_[static_cast<int>(groupFromName(g))] = true;
-}
+    : alpha_(p.real("alpha", 0.7, Range::halfOpen(0, 1), "damping coefficient alpha [-]")),
+      damps_(p.groupSet("groups", "particle indenter", "body groups that are damped")) {}
 
 void LocalDamper::addForces(const Scene& s, const State& st, Vec3* f) {
   const auto& group = s.bodies.group;
@@ -21,7 +19,7 @@ void LocalDamper::addForces(const Scene& s, const State& st, Vec3* f) {
       tbb::blocked_range<std::size_t>(0, s.bodies.size(), 2048), 0.0,
       [&](const auto& r, double power) {
         for (std::size_t n = r.begin(); n != r.end(); ++n) {
-          if (!damps_[static_cast<int>(group[n])]) continue;
+          if (!damps_[group[n]]) continue;
           Vec3 fd;
           // A blocked component has a prescribed velocity: no damping force, no fictitious power.
           for (int k = 0; k < 3; ++k)

@@ -5,6 +5,7 @@
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
 #include "core/StateIO.hpp"
+#include <vector>
 
 namespace spall {
 
@@ -23,9 +24,9 @@ public:
 
 private:
   double alpha_;
-  bool damps_[3] = {false, false, false}; // indexed by BodyGroup
-  double lastPower_ = 0;                  // sum F_D . v of the last evaluation (<= 0)
-  double dissipated_ = 0;                 // integrated with the integrator's weights [J]
+  std::vector<std::uint8_t> damps_; // by GroupId
+  double lastPower_ = 0;            // sum F_D . v of the last evaluation (<= 0)
+  double dissipated_ = 0;           // integrated with the integrator's weights [J]
 };
 
 } // namespace spall

@@ -3,6 +3,7 @@
 #include "core/Json.hpp"
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
+#include "engines/IndenterDrive.hpp"
 #include "engines/IndenterStop.hpp"
 #include "engines/PhRecorder.hpp"
 #include <cstdio>
@@ -39,13 +40,13 @@ void OliverPharrAnalysis::setup(Scene& s) {
   // Indenter radius and moduli; the sample's Poisson ratio from the particle the indenter
   // touches first.
   const Bodies& b = s.bodies;
-  const Index ind = b.unique(BodyGroup::Indenter, label());
+  const Index ind = indenterDrive(s, label()).indenter();
   opts_.indenterRadius = b.r[ind];
   opts_.indenterE = s.material(b.material[ind]).E;
   opts_.indenterNu = s.material(b.material[ind]).nu;
   double nearest = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < b.size(); ++k) {
-    if (b.group[k] != BodyGroup::Particle) continue;
+    if (b.isTool(static_cast<Index>(k))) continue;
     const double gap = (b.x0[k] - b.x0[ind]).norm() - b.r[k] - b.r[ind];
     if (gap < nearest) nearest = gap, opts_.sampleNu = s.material(b.material[k]).nu;
   }

@@ -7,11 +7,12 @@
 
 namespace spall {
 
-FragmentReport findFragments(const Scene& s, std::size_t minSize) {
+FragmentReport findFragments(const Scene& s, std::size_t minSize,
+                             const std::vector<std::uint8_t>& groups) {
   const Bodies& b = s.bodies;
   const Bonds& bonds = s.bonds;
   const std::size_t n = b.size();
-  auto isParticle = [&](Index k) { return b.group[k] == BodyGroup::Particle; };
+  auto isParticle = [&](Index k) { return groups.empty() ? !b.isTool(k) : groups[b.group[k]]; };
   std::vector<Index> parent(n);
   std::iota(parent.begin(), parent.end(), Index{0});
   auto root = [&](Index k) {
@@ -68,7 +69,8 @@ SpallDetector::SpallDetector(Params& p)
       minSize_(static_cast<std::size_t>(p.integer(
           "min_size", 2, Range::closed(2, 1e9),
           "smallest particle count of a listed fragment; smaller detached clusters are only "
-          "counted (single particles separately)"))) {}
+          "counted (single particles separately)"))),
+      groups_(p.groupSet("groups", "particle", "body groups of the sample's particles")) {}
 
 void SpallDetector::open(Scene& s) {
   csv_.open(s.outputDir + "/fragments.csv",
@@ -77,7 +79,7 @@ void SpallDetector::open(Scene& s) {
 }
 
 void SpallDetector::record(const Scene& s) {
-  last_ = findFragments(s, minSize_);
+  last_ = findFragments(s, minSize_, groups_);
   if (last_.detachedParticles > 0 && !firstDetachment_) firstDetachment_ = s.time;
   const double largest = last_.fragments.empty() ? 0.0 : double(last_.fragments.front().size);
   csv_.row({double(s.stepIndex), s.time, double(last_.fragments.size()), largest,

@@ -33,10 +33,12 @@ struct FragmentReport {
   std::size_t minSize = 2;
 };
 
-// Components of the microstructure particles (group "particle"; tool bodies are not bonded) over
-// intact bonds. Union-find with path halving; every root is the smallest index of its component,
-// so labels and the report are the same whatever the bond order. Ties in size are ordered by label.
-FragmentReport findFragments(const Scene& s, std::size_t minSize = 2);
+// Components of the sample's particles (the bodies of `groups`, indexed by GroupId; empty: of
+// every group that is not a tool group) over intact bonds. Union-find with path halving; every
+// root is the smallest index of its component, so labels and the report are the same whatever
+// the bond order. Ties in size are ordered by label.
+FragmentReport findFragments(const Scene& s, std::size_t minSize = 2,
+                             const std::vector<std::uint8_t>& groups = {});
 
 inline void write(StateWriter& w, const Fragment& f) {
   w.put(f.label, f.size, f.mass, f.centre, f.velocity);
@@ -66,6 +68,7 @@ private:
   void record(const Scene& s) override; // a detection
   void close(Scene&) override { csv_.close(); }
   std::size_t minSize_;
+  std::vector<std::uint8_t> groups_; // by GroupId
   CsvSeries csv_;
   FragmentReport last_;
   std::optional<double> firstDetachment_; // time of the first detection of a detached particle [s]

@@ -46,7 +46,7 @@ struct Snapshot {
   std::vector<double> overlap; // largest current Hertz overlap / R* per body; empty without Hertz
   std::vector<std::int32_t> material;
   std::vector<std::uint8_t> blocked;
-  std::vector<BodyGroup> group;
+  std::vector<GroupId> group;
   std::vector<BodyId> id;
   std::vector<Index> bi, bj; // always copied: damage needs them even when bonds are not written
   std::vector<std::uint8_t> intact;
@@ -183,7 +183,7 @@ void VtkRecorder::Impl::write(BondMode mode, const std::string& dir,
     id->GetPointer(0)[k] = s.id[a];
     conn->GetPointer(0)[k] = static_cast<vtkTypeInt64>(k);
     material->GetPointer(0)[k] = s.material[a];
-    group->GetPointer(0)[k] = static_cast<std::uint8_t>(s.group[a]);
+    group->GetPointer(0)[k] = s.group[a]; // GroupId: [groups] order, summary.json body_groups
     fixed->GetPointer(0)[k] = s.blocked[a] == kBlockAll;
     if (!s.overlap.empty()) overlap->GetPointer(0)[k] = s.overlap[a];
   }

@@ -49,8 +49,8 @@ void listEngines(const RunOptions& opt) {
       std::string facts = d.type;
       if (!d.unit.empty()) facts += ", " + d.unit;
       if (!d.range.empty()) facts += ", " + d.range;
-      for (std::size_t k = 0; k < d.choices.size(); ++k)
-        facts += (k ? "|" : ", one of ") + d.choices[k];
+      const char* lead = d.type == "groups" ? ", any of " : ", one of "; // or all
+      for (std::size_t k = 0; k < d.choices.size(); ++k) facts += (k ? "|" : lead) + d.choices[k];
       std::cout << "    " << d.key << " = " << (d.required ? "(required)" : d.def) << "    ; "
                 << d.doc << " (" << facts << ")\n";
     }

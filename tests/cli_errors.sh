@@ -42,7 +42,8 @@ csv '0,0,0,0,0,0,1e300,0,0\n' radius_huge.csv
 particles() { # scene with a particles CSV
   printf '[run]\nsteps = 2\n[particles_csv]\nfile = %s\n[engines]\nlist = collider hertz_law rk4\n' "$1"
 }
-for f in coincident near nocol text nan negative material material_huge radius_huge empty missing; do
+printf 'x,y,z,vx,vy,vz,radius,material,fixed,group\n0,0,0,0,0,0,1e-7,0,0,grain\n' > group.csv
+for f in coincident near nocol text nan negative material material_huge radius_huge empty missing group; do
   particles "$work/$f.csv" > "p_$f.ini"
 done
 body='[lattice]\nsize = 464e-9 464e-9 464e-9\nradius = 58e-9\n[engines]\nlist = rk4\n'
@@ -151,6 +152,15 @@ R "csv huge material" "is not defined" p_material_huge.ini
 R "csv huge radius" "mass that is not finite" p_radius_huge.ini
 R "csv empty" "empty file" p_empty.ini
 R "csv missing" "cannot read particle file" p_missing.ini
+R "csv undeclared group" "group.csv:2: column 'group': unknown body group 'grain' (declared: particle, indenter, projectile" p_group.ini
+# Body groups.
+R "undeclared body group" "lattice.group: unknown body group 'partcle'" good.ini --set lattice.group=partcle
+R "body group declared twice" "groups.tools: body group 'indenter' is declared twice" good.ini --set "groups.tools=indenter indenter"
+# Checkpoints of another format, or damaged: refused before anything is written.
+cp -r out oldformat && printf '\002' | dd of=oldformat/checkpoint.bin bs=1 seek=8 conv=notrunc status=none
+cp -r out truncated && head -c 200 out/checkpoint.bin > truncated/checkpoint.bin
+try "spall-run: --resume a checkpoint of format 2" "has format version 2; this build reads version 3" "$run" --resume oldformat --no-progress
+try "spall-run: --resume a truncated checkpoint" "is truncated or corrupt" "$run" --resume truncated --no-progress
 # Scene executables.
 I "negative speed" "impact.speed" --set impact.speed=-1
 I "zero angle" "impact.angle" --set impact.angle=0

@@ -1,5 +1,6 @@
 # Unit and physics tests of the core and the built-in engines.
 add_executable(test_core
+  ${CMAKE_CURRENT_LIST_DIR}/test_body_groups.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_bond_law.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_collider.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_config.cpp

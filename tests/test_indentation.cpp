@@ -130,7 +130,8 @@ TEST_CASE("indenter placement: zero overlap, touching exactly the particle below
   REQUIRE(below >= 0);
   BodySpec ind;
   ind.x = Vec3(b.x[below].x(), b.x[below].y(), top + 3e-6);
-  ind.radius = 500e-9, ind.mass = 2e-15, ind.material = 1, ind.group = BodyGroup::Indenter;
+  ind.radius = 500e-9, ind.mass = 2e-15, ind.material = 1,
+  ind.group = *s.bodies.groups.find("indenter");
   const Index tool = s.bodies.add(ind);
   CHECK(placeTouching(s, tool, Vec3(0, 0, -1)) == below);
   std::size_t touching = 0;

@@ -47,14 +47,15 @@ double externalWork(const spall::Scene& s) {
   return it->second;
 }
 
-spall::BodySpec body(spall::BodyGroup g, const spall::Vec3& x,
+// A body of the default group `name` (particle, indenter or projectile).
+spall::BodySpec body(const std::string& name, const spall::Vec3& x,
                      const spall::Vec3& v = spall::Vec3::Zero()) {
   spall::BodySpec b;
   b.x = x;
   b.v = v;
   b.mass = 2.5;
   b.radius = 0.1;
-  b.group = g;
+  b.group = *spall::BodyGroups().find(name);
   return b;
 }
 
@@ -80,9 +81,9 @@ TEST_CASE("gravity: a free particle falls z0 - g t^2 / 2 and kinetic = external 
   spall::Scene s;
   const double z0 = 10.0, g = 9.81, dt = 1e-4;
   const int steps = 2000; // t = 0.2 s
-  s.bodies.add(body(spall::BodyGroup::Particle, spall::Vec3(1, 2, z0)));
+  s.bodies.add(body("particle", spall::Vec3(1, 2, z0)));
   // Not in gravity.groups: must not move.
-  s.bodies.add(body(spall::BodyGroup::Indenter, spall::Vec3(5, 5, 5)));
+  s.bodies.add(body("indenter", spall::Vec3(5, 5, 5)));
   auto c = spall::Config::fromString("[gravity]\ngroups = particle projectile\n"
                                      "[velocity_verlet]\ndt = 1e-4\n",
                                      "test");
@@ -114,7 +115,7 @@ TEST_CASE("gravity: a free particle falls z0 - g t^2 / 2 and kinetic = external 
 TEST_CASE("gravity: a custom g, blocked components do no work", "[plugin][physics]") {
   const spall::Registry r = withGravity();
   spall::Scene s;
-  auto b = body(spall::BodyGroup::Projectile, spall::Vec3::Zero(), spall::Vec3(0, 0, 3));
+  auto b = body("projectile", spall::Vec3::Zero(), spall::Vec3(0, 0, 3));
   b.blocked = spall::kBlockZ; // moves at a prescribed 3 m/s along z, free in x, y
   s.bodies.add(b);
   auto c =
@@ -133,7 +134,7 @@ TEST_CASE("gravity: external work is independent of the thread count", "[plugin]
     spall::ThreadLimit limit(threads);
     spall::Scene s;
     for (int k = 0; k < 20000; ++k) // enough bodies for several reduction blocks
-      s.bodies.add(body(spall::BodyGroup::Particle, spall::Vec3(k, 0, 0),
+      s.bodies.add(body("particle", spall::Vec3(k, 0, 0),
                         spall::Vec3(std::sin(k), std::cos(0.7 * k), std::sin(1.3 * k))));
     auto c = spall::Config::fromString("[velocity_verlet]\ndt = 1e-3\n", "test");
     addEngines(s, r, c);

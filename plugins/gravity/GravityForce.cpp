@@ -22,6 +22,7 @@
 #include <memory>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
+#include <vector>
 
 namespace {
 
@@ -31,11 +32,8 @@ public:
   // Every parameter is read here, once, from this engine's own section ([gravity] by default,
   // [NAME] for `gravity:NAME` in engines.list).
   explicit GravityForce(spall::Params& p)
-      : g_(p.vec3("g", spall::Vec3(0, 0, -9.81), "gravitational acceleration [m/s^2]")) {
-    for (const auto& name :
-         p.words("groups", "particle indenter projectile", "body groups that feel gravity"))
-      acts_[static_cast<int>(spall::groupFromName(name))] = true; // throws for a bad name
-  }
+      : g_(p.vec3("g", spall::Vec3(0, 0, -9.81), "gravitational acceleration [m/s^2]")),
+        acts_(p.groupSet("groups", "all", "body groups that feel gravity")) {} // checks the names
 
   // An external load: Stage::Force (the default), so the damper (AfterForce) sees it.
   // Forces go into f[n], each body written only by its own index: no races, no atomics.
@@ -47,7 +45,7 @@ public:
         tbb::blocked_range<std::size_t>(0, b.size(), 2048), 0.0,
         [&](const tbb::blocked_range<std::size_t>& r, double power) {
           for (std::size_t n = r.begin(); n != r.end(); ++n) {
-            if (!acts_[static_cast<int>(b.group[n])]) continue;
+            if (!acts_[b.group[n]]) continue;
             const spall::Vec3 fg = b.m[n] * g_;
             f[n] += fg;
             // A blocked component ignores forces (it keeps its prescribed velocity), so gravity
@@ -78,9 +76,9 @@ public:
 
 private:
   spall::Vec3 g_;
-  bool acts_[3] = {false, false, false}; // indexed by BodyGroup
-  double lastPower_ = 0;                 // sum F.v of the last evaluation [W]
-  double work_ = 0;                      // integrated external work [J]
+  std::vector<std::uint8_t> acts_; // by GroupId (core/BodyGroups.hpp)
+  double lastPower_ = 0;           // sum F.v of the last evaluation [W]
+  double work_ = 0;                // integrated external work [J]
 };
 
 } // namespace

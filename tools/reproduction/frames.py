@@ -9,7 +9,8 @@ from scipy.spatial import cKDTree
 from vtk import vtkXMLPolyDataReader
 from vtk.util.numpy_support import vtk_to_numpy
 
-PARTICLE, INDENTER, PROJECTILE = 0, 1, 2  # core/Types.hpp BodyGroup
+# VTK group ids of the default [groups] (summary.json body_groups; core/BodyGroups.hpp)
+PARTICLE, INDENTER, PROJECTILE = 0, 1, 2
 
 
 def frame_files(run_dir):
