@@ -16,6 +16,18 @@ add_executable(test_core
   ${CMAKE_CURRENT_LIST_DIR}/test_rng.cpp)
 target_link_libraries(test_core PRIVATE spall Catch2::Catch2WithMain)
 catch_discover_tests(test_core)
+# The names of the SPALL_REGISTER_ENGINE lines in engines/*.cpp, for test_config: every one must be
+# registered in libspall (a new engine file without its CMake line fails too).
+file(GLOB _engine_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engines/*.cpp)
+string(REPLACE ";" "|" _engine_list "${_engine_sources}")
+set(_engine_names ${CMAKE_CURRENT_BINARY_DIR}/generated/BuiltinEngineNames.hpp)
+add_custom_command(OUTPUT ${_engine_names}
+                   COMMAND ${CMAKE_COMMAND} -DOUT=${_engine_names} -DSOURCES=${_engine_list}
+                           -P ${PROJECT_SOURCE_DIR}/cmake/BuiltinEngines.cmake
+                   DEPENDS ${_engine_sources} ${PROJECT_SOURCE_DIR}/cmake/BuiltinEngines.cmake
+                   VERBATIM)
+target_sources(test_core PRIVATE ${_engine_names})
+target_include_directories(test_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # Hostile input to every executable: one error line, exit 1, no new files, earlier results kept.
 add_test(NAME cli_errors

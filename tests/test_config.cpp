@@ -1,9 +1,11 @@
 // Configuration errors name the key and its origin in one line.
+#include "BuiltinEngineNames.hpp"
 #include "TestScene.hpp"
 #include "core/Config.hpp"
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
 #include "engines/Integrator.hpp"
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <fstream>
 
@@ -69,13 +71,12 @@ TEST_CASE("an unknown engine is an error listing the known ones") {
 }
 
 TEST_CASE("every built-in engine of libspall is registered by its own line") {
-  // A registration lost at link time (an object left out of the library) fails here.
-  CHECK(Registry::builtins().names() ==
-        std::vector<std::string>{"bond_force", "boundary_conditions", "collider", "energy_tracker",
-                                 "hertz_law", "impact_recorder", "indenter_depth", "indenter_load",
-                                 "indenter_stop", "local_damper", "oliver_pharr", "ph_recorder",
-                                 "rk4", "rupture_log", "spall_detector", "velocity_verlet",
-                                 "vtk_recorder"});
+  // The names of the SPALL_REGISTER_ENGINE lines in engines/*.cpp (BuiltinEngineNames.hpp is
+  // generated from them): a registration lost at link time (an object left out of the library, a
+  // new file without its line in engines/CMakeLists.txt) fails here.
+  const std::vector<std::string> lines{SPALL_BUILTIN_ENGINE_NAMES};
+  REQUIRE(std::count(lines.begin(), lines.end(), "bond_force") == 1); // the scan finds them
+  CHECK(Registry::builtins().names() == lines);
 }
 
 TEST_CASE("a retired engine name says what replaces it") {
