@@ -2,7 +2,8 @@
 # The instability guard (core/Stability.hpp): a run past its stability limit ends with one line
 # (step, time, body, stable dt estimate, last good checkpoint), exit code 1, no result that looks
 # complete (no summary.json, final.csv or time series), and its last checkpoint intact (resuming
-# it up to its own step succeeds). A velocity-dependent force enters the critical time step.
+# it up to its own step succeeds), for a forced dt past the limit of a drag plugin and of a bonded
+# block. A velocity-dependent force enters the critical time step.
 # Usage: instability_guard.sh <spall-run> <libspall_drag.so> <work dir>
 set -u
 exe=$1 drag=$2 work=$3
@@ -55,4 +56,13 @@ expect_error "forced drag run" "unstable run stopped at step .*body 0.*stable dt
   "$scene" --plugin "$drag" --set drag.rate=3e6 --set velocity_verlet.force_dt=true \
   --set run.output="$work/forced"
 stopped_cleanly "forced drag run" "$work/forced"
+# A forced dt above the limit without any velocity-dependent force: a dense bonded block at 3.1x
+# its 6.47 ps critical step, touched by a particle at 0.1 mm/s; the disturbance grows
+# geometrically until the guard stops the run. (At 10x, or with a 1 m/s touch, bonds break within
+# a few steps and the state stays bounded: the guard, which looks for non-finite values and
+# runaway growth, lets such a run finish.)
+printf '[run]\nsteps = 400\ncheckpoint_interval = 10\n[lattice]\nsize = 464e-9 464e-9 464e-9\nradius = 58e-9\n[sphere.touch]\ngroup = particle\nradius = 58e-9\nposition = 232e-9 232e-9 1e-6\nvelocity = 0 0 -1e-4\ntouch = true\n[engines]\nlist = collider bond_force hertz_law rk4 energy_tracker\n[rk4]\ndt = 2e-11\nforce_dt = true\n' > block.ini
+expect_error "forced dt above the limit" "unstable run stopped at step .*stable dt estimate 6.47.*e-12 s at setup.*; last good checkpoint: .*checkpoint.bin" \
+  block.ini --set run.output="$work/forced_dt"
+stopped_cleanly "forced dt above the limit" "$work/forced_dt"
 exit $fail
