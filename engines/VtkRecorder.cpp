@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <numeric>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 #include <utility>
@@ -130,6 +129,7 @@ struct VtkRecorder::Impl {
   tbb::task_group tasks;
   fs::path root;                      // the run directory
   std::string particlesPvd, bondsPvd; // file names; a labelled copy's carry its label
+  std::vector<std::uint8_t> groups;   // by GroupId: the bodies written (vtk_recorder.groups)
   std::vector<std::pair<double, std::string>> pvdP, pvdB; // touched only by the writer task
   std::atomic<bool> failed{false};
   std::exception_ptr error; // set by the task before `failed`
@@ -145,15 +145,17 @@ struct VtkRecorder::Impl {
 void VtkRecorder::Impl::write(BondMode mode, const std::string& dir,
                               const std::string& compression) {
   const Snapshot& s = snap;
-  const std::size_t n = s.x.size();
-  // Output order is by body id (array order is arbitrary); rank maps array index -> point.
-  std::vector<Index> order(n);
-  std::iota(order.begin(), order.end(), 0);
+  // The bodies of the written groups, ordered by id (array order is arbitrary); rank maps array
+  // index -> point, -1 for a body not written.
+  std::vector<Index> order;
+  for (std::size_t k = 0; k < s.x.size(); ++k)
+    if (groups[s.group[k]]) order.push_back(static_cast<Index>(k));
   std::sort(order.begin(), order.end(), [&](Index a, Index b) { return s.id[a] < s.id[b]; });
-  std::vector<vtkIdType> rank(n);
+  const std::size_t n = order.size();
+  std::vector<vtkIdType> rank(s.x.size(), -1);
   for (std::size_t k = 0; k < n; ++k) rank[order[k]] = static_cast<vtkIdType>(k);
 
-  std::vector<std::uint32_t> bondsOf(n, 0), brokenOf(n, 0);
+  std::vector<std::uint32_t> bondsOf(s.x.size(), 0), brokenOf(s.x.size(), 0);
   for (std::size_t b = 0; b < s.bi.size(); ++b)
     for (Index e : {s.bi[b], s.bj[b]}) ++bondsOf[e], brokenOf[e] += !s.intact[b];
 
@@ -210,17 +212,19 @@ void VtkRecorder::Impl::write(BondMode mode, const std::string& dir,
   writeFileAtomically((root / particlesPvd).string(), pvdText(pvdP));
   if (mode == BondMode::None) return;
 
-  const std::size_t nb =
-      mode == BondMode::All
-          ? s.bi.size()
-          : static_cast<std::size_t>(std::count(s.intact.begin(), s.intact.end(), 0));
+  // Bonds between written bodies; with bonds = broken, the broken ones only.
+  auto written = [&](std::size_t b) {
+    return rank[s.bi[b]] >= 0 && rank[s.bj[b]] >= 0 && (mode == BondMode::All || !s.intact[b]);
+  };
+  std::size_t nb = 0;
+  for (std::size_t b = 0; b < s.bi.size(); ++b) nb += written(b);
   auto lines = newArray<vtkTypeInt64Array>("connectivity", 1, 2 * nb);
   auto strain = newArray<vtkDoubleArray>("strain", 1, nb);
   auto intact = newArray<vtkUnsignedCharArray>("intact", 1, nb);
   auto breakStep = newArray<vtkTypeInt64Array>("break_step", 1, nb);
   std::size_t l = 0;
   for (std::size_t b = 0; b < s.bi.size(); ++b) {
-    if (mode == BondMode::Broken && s.intact[b]) continue;
+    if (!written(b)) continue;
     lines->GetPointer(0)[2 * l] = rank[s.bi[b]];
     lines->GetPointer(0)[2 * l + 1] = rank[s.bj[b]];
     const double len = (s.x[s.bj[b]] - s.x[s.bi[b]]).norm();
@@ -271,6 +275,8 @@ VtkRecorder::VtkRecorder(Params& p)
   bonds_ = b == "all" ? BondMode::All : b == "broken" ? BondMode::Broken : BondMode::None;
   compression_ = p.choice("compression", "zlib", {"zlib", "lz4", "none"},
                           "compressor for the appended binary data (lz4: faster, larger)");
+  impl_->groups =
+      p.groupSet("groups", "all", "body groups written to the frames (bonds: those between them)");
 }
 
 VtkRecorder::~VtkRecorder() {

@@ -5,7 +5,8 @@
 //
 // Each frame is copied from the scene on the simulation thread and written on a TBB task, so a
 // slow disk does not stall the steps; at most one write is in flight, which bounds memory to one
-// snapshot. Writing only reads the scene, so output never changes the physics.
+// snapshot. Writing only reads the scene, so output never changes the physics. `groups` selects
+// the body groups written (default all); bonds are written between written bodies.
 #include "core/Config.hpp"
 #include "core/PeriodicRecorder.hpp"
 #include <cstdint>

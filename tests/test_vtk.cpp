@@ -5,6 +5,7 @@
 #include "core/Scene.hpp"
 #include "engines/VtkReader.hpp"
 #include "engines/VtkRecorder.hpp"
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -205,6 +206,29 @@ TEST_CASE("VtkRecorder bonds=broken writes only broken bonds; bonds=none no bond
   CHECK_FALSE(fs::exists(dir / "bonds.pvd"));
   const VtkFrame f = readVtpFrame((dir / "vtk" / "particles_000001.vtp").string());
   CHECK(f.pointArrays.at("damage")[pointOf(f, 100)] == Approx(0.5)); // damage without bond files
+}
+
+TEST_CASE("VtkRecorder groups: only the listed body groups, and the bonds between them") {
+  Scene s;
+  buildCube(s);
+  s.bodies.group[5] = s.bodies.group[7] = *s.bodies.groups.find("indenter");
+  const auto dir = freshDir("groups");
+  s.outputDir = dir.string();
+  Config c;
+  c.set("vtk_recorder.groups=particle");
+  Params p(c, "vtk_recorder", &s.bodies.groups);
+  VtkRecorder rec(p);
+  simulate(s, rec, 2, 1000); // frames at 0 and 2 (end)
+  const VtkFrame f = readVtpFrame((dir / "vtk" / "particles_000001.vtp").string());
+  REQUIRE(f.points == 6);
+  const auto& ids = f.pointArrays.at("id");
+  for (const double id : {50.0, 30.0}) // bodies 5 and 7
+    CHECK(std::find(ids.begin(), ids.end(), id) == ids.end());
+  // Damage counts every bond of a body, also those to bodies not written (body 1: 1 of 3 broken).
+  CHECK(f.pointArrays.at("damage")[pointOf(f, 90)] == Approx(1.0 / 3));
+  const VtkFrame b = readVtpFrame((dir / "vtk" / "bonds_000001.vtp").string());
+  CHECK(b.lines == 4); // bond (1, 5) has an end that is not written
+  for (const auto end : b.lineEnds) CHECK(end < 6);
 }
 
 TEST_CASE("VtkRecorder configuration and registration") {
