@@ -16,7 +16,8 @@
 # SPALL_BENCH_LAMMPS_STEPS sets its step count (default 50). SPALL_BENCH_BASE=COMMIT also builds
 # that commit's spall_bench (git archive into the build directory) and runs its 49^3 force and
 # step benchmarks in the same run, for before/after ratios (SPALL_BENCH_BASE=/path/spall_bench: an
-# executable built already).
+# executable built already; it links libspall dynamically, so keep a copy of its libspall.so.0 and
+# pass a wrapper script that runs it with LD_LIBRARY_PATH pointing there).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out=${1:-$root/bench/results.json}
