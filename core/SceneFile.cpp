@@ -45,6 +45,12 @@ void readGroups(Config& c, Scene& s) {
   const auto tools = p.words("tools", "indenter projectile",
                              "body groups of tools: large bodies (indenter, projectile) tested "
                              "against every body, placed onto the sample");
+  // The error names the key the user wrote: particles alone, or tools if it was given.
+  try {
+    BodyGroups(particles, {});
+  } catch (const ConfigError& e) {
+    p.fail("particles", e.what());
+  }
   try {
     s.bodies.groups = BodyGroups(particles, tools);
   } catch (const ConfigError& e) {

@@ -101,7 +101,9 @@ TEST_CASE("a group name that is not declared is one error line listing the decla
   CHECK_THAT(errorOf({kIndentation, "[groups]\nparticles = particle indenter\n"}),
              Contains("groups.particles: body group 'indenter' is declared twice"));
   CHECK_THAT(errorOf({kIndentation, "[groups]\ntools = all\n"}),
-             Contains("'all' is not a body group name"));
+             Contains("groups.tools: 'all' is not a body group name"));
+  CHECK_THAT(errorOf({kIndentation, "[groups]\nparticles = grain grain\ntools = tip\n"}),
+             Contains("groups.particles: body group 'grain' is declared twice"));
 }
 
 TEST_CASE("a particles CSV may carry a group column of declared names") {
