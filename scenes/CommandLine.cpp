@@ -49,8 +49,9 @@ void listEngines(const RunOptions& opt) {
       std::string facts = d.type;
       if (!d.unit.empty()) facts += ", " + d.unit;
       if (!d.range.empty()) facts += ", " + d.range;
-      const char* lead = d.type == "groups" ? ", any of " : ", one of "; // or all
+      const char* lead = d.type == "groups" ? ", any of " : ", one of ";
       for (std::size_t k = 0; k < d.choices.size(); ++k) facts += (k ? "|" : lead) + d.choices[k];
+      if (d.type == "groups") facts += ", or all";
       std::cout << "    " << d.key << " = " << (d.required ? "(required)" : d.def) << "    ; "
                 << d.doc << " (" << facts << ")\n";
     }
