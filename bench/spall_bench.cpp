@@ -306,7 +306,8 @@ Footprint footprint(const Scene& s) {
   fp.bodies = bytes(b.x) + bytes(b.v) + bytes(b.f) + bytes(b.x0) + bytes(b.m) + bytes(b.r) +
               bytes(b.material) + bytes(b.blocked) + bytes(b.group) + bytes(b.id);
   fp.bodyEngines = n * v3 + 5 * n * v3 + bytes(c.byBody.start);
-  fp.bonds = bytes(bo.i) + bytes(bo.j) + bytes(bo.b0) + bytes(bo.intact);
+  fp.bonds =
+      bytes(bo.i) + bytes(bo.j) + static_cast<double>(bo.b0.memoryBytes()) + bytes(bo.intact);
   fp.bondEngine = static_cast<double>(s.find<BondForce>()->memoryBytes());
   fp.contacts = bytes(c.i) + bytes(c.j) + bytes(c.byBody.entry) +
                 static_cast<double>(s.find<HertzLaw>()->memoryBytes());

@@ -2,6 +2,7 @@
 // Cohesive bonds between particles (docs/model.md §3). A broken bond stays in the arrays as
 // inactive (its break step is in the scene's rupture log); bonds are never erased, so bond indices
 // are stable for output and logs.
+#include "core/BondLengths.hpp"
 #include "core/Types.hpp"
 #include <array>
 #include <vector>
@@ -22,7 +23,7 @@ struct BondLattice {
 
 struct Bonds {
   std::vector<Index> i, j;           // body indices, i < j
-  std::vector<double> b0;            // equilibrium length = initial centre distance [m]
+  BondLengths b0;                    // equilibrium length = initial centre distance [m]
   std::vector<std::uint8_t> intact;  // 1 intact, 0 broken
   std::vector<BondLattice> lattices; // lattice blocks among them (built, not checkpointed)
 

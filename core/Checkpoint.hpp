@@ -13,7 +13,7 @@ namespace spall {
 
 class Scene;
 
-inline constexpr std::uint32_t kCheckpointFormat = 3; // 2: no break steps; 3: body groups
+inline constexpr std::uint32_t kCheckpointFormat = 4; // 2: no break steps; 3: body groups; 4: b0 table
 
 struct Checkpoint {
   std::string path;

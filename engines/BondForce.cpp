@@ -81,13 +81,13 @@ void BondForce::setup(Scene& s) {
               onLattice.begin() + static_cast<std::ptrdiff_t>(lb.endBond()), 1);
     blocks_.push_back(std::move(lb));
   }
-  general_.clear(), gi_.clear(), gj_.clear();
+  general_.clear(), gi_.clear(), gj_.clear(), gb0_.clear();
   for (std::size_t k = 0; k < b.size(); ++k)
     if (!onLattice[k]) {
       general_.push_back(static_cast<std::uint32_t>(k));
-      gi_.push_back(b.i[k]), gj_.push_back(b.j[k]);
+      gi_.push_back(b.i[k]), gj_.push_back(b.j[k]), gb0_.push_back(b.b0[k]);
     }
-  general_.shrink_to_fit(), gi_.shrink_to_fit(), gj_.shrink_to_fit();
+  general_.shrink_to_fit(), gi_.shrink_to_fit(), gj_.shrink_to_fit(), gb0_.shrink_to_fit();
   coef_.assign(general_.size(), 0.0);
   byBody_ = Csr{};
   if (!general_.empty()) byBody_.build(bd.size(), gi_, gj_);
@@ -107,7 +107,7 @@ std::size_t BondForce::memoryBytes() const {
   std::size_t n = sizeof(BondLaw) * laws_.capacity() +
                   4 * (lawOf_.capacity() + general_.capacity() + gi_.capacity() + gj_.capacity() +
                        byBody_.start.capacity() + byBody_.entry.capacity()) +
-                  8 * coef_.capacity();
+                  8 * (coef_.capacity() + gb0_.capacity());
   for (const auto& lb : blocks_) n += lb.memoryBytes();
   return n;
 }
@@ -122,11 +122,12 @@ void BondForce::restoreState(StateReader& r) {
 }
 
 namespace {
-// coef[c] = intact F(u) / |d| for the general bonds k = general[c] between bi[c] and bj[c], c in
-// [begin, end): the force on bi[c] is coef[c] (x_j - x_i), on bj[c] its opposite. A free function
-// over restrict pointers with int offsets into the flat positions, kept out of line and cloned per
-// vector width (core/VectorClones.hpp). g++ 12 does not vectorise it (-fopt-info-vec-missed: "no
-// vectype" for the per-bond law and intact loads): the lattice path is the fast one.
+// coef[c] = intact F(u) / |d| for the general bonds k = general[c] of length b0[c] between bi[c]
+// and bj[c], c in [begin, end): the force on bi[c] is coef[c] (x_j - x_i), on bj[c] its opposite.
+// A free function over restrict pointers with int offsets into the flat positions, kept out of
+// line and cloned per vector width (core/VectorClones.hpp). g++ 12 does not vectorise it
+// (-fopt-info-vec-missed: "no vectype" for the per-bond law and intact loads): the lattice path
+// is the fast one.
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
 bondCoefficients(std::size_t begin, std::size_t end, const std::uint32_t* __restrict general,
                  const double* __restrict x, const Index* __restrict bi, const Index* __restrict bj,
@@ -138,7 +139,7 @@ bondCoefficients(std::size_t begin, std::size_t end, const std::uint32_t* __rest
     const Index i = 3 * bi[c], j = 3 * bj[c];
     const double len = bondLength(x[j] - x[i], x[j + 1] - x[i + 1], x[j + 2] - x[i + 2]);
     // eq. 4.7: u = |xj - xi| - b0; a broken bond: 0 x F (branch-free, exact)
-    coef[c] = intact[k] * laws[lawOf[k]].force(len - b0[k]) / len;
+    coef[c] = intact[k] * laws[lawOf[k]].force(len - b0[c]) / len;
   }
 }
 } // namespace
@@ -148,9 +149,8 @@ void BondForce::addForces(const Scene& s, const State& st, Vec3* f) {
   if (general_.empty()) return;
   const double* x = st.x->data();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, general_.size(), 4096), [&](const auto& r) {
-    bondCoefficients(r.begin(), r.end(), general_.data(), x, gi_.data(), gj_.data(),
-                     s.bonds.b0.data(), s.bonds.intact.data(), lawOf_.data(), laws_.data(),
-                     coef_.data());
+    bondCoefficients(r.begin(), r.end(), general_.data(), x, gi_.data(), gj_.data(), gb0_.data(),
+                     s.bonds.intact.data(), lawOf_.data(), laws_.data(), coef_.data());
   });
   gatherCentralForces(byBody_, gi_.data(), gj_.data(), coef_.data(), st.x, f, s.bodies.size());
 }

@@ -39,6 +39,7 @@ private:
   std::vector<LatticeBonds> blocks_;   // lattice blocks evaluated per site
   std::vector<std::uint32_t> general_; // the other bonds
   std::vector<Index> gi_, gj_;         // and their ends
+  std::vector<double> gb0_;            // and their lengths
   std::vector<double> coef_;           // F / |d| of each general bond at the last evaluation
   Csr byBody_;                         // over general_ positions
   const Bonds* bonds_ = nullptr;       // the scene's, for restoreState

@@ -49,7 +49,7 @@ struct Snapshot {
   std::vector<BodyId> id;
   std::vector<Index> bi, bj; // always copied: damage needs them even when bonds are not written
   std::vector<std::uint8_t> intact;
-  std::vector<double> b0;
+  BondLengths b0;
   std::vector<std::int64_t> breakStep;
 };
 
