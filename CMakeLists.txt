@@ -19,14 +19,16 @@ find_package(TBB 2021 CONFIG REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
-# Version and git hash recorded in every run's summary.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE SPALL_GIT_HASH
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SPALL_GIT_HASH)
-  set(SPALL_GIT_HASH "unknown")
-endif()
+# Version and git hash recorded in every run's summary and checkpoint. The version is fixed at
+# configure time; the hash is written at every build (cmake/GitHash.cmake), and once now so that the
+# source exists before the first build.
 configure_file(core/Version.hpp.in ${CMAKE_BINARY_DIR}/generated/spall/Version.hpp @ONLY)
+set(SPALL_GIT_HASH_SOURCE ${CMAKE_BINARY_DIR}/generated/GitHash.cpp)
+set(SPALL_GIT_HASH_COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DOUT=${SPALL_GIT_HASH_SOURCE} -P ${CMAKE_SOURCE_DIR}/cmake/GitHash.cmake)
+execute_process(COMMAND ${SPALL_GIT_HASH_COMMAND})
+add_custom_target(spall_git_hash COMMAND ${SPALL_GIT_HASH_COMMAND} BYPRODUCTS ${SPALL_GIT_HASH_SOURCE}
+                  COMMENT "git hash for the version stamp")
 
 add_subdirectory(core)
 add_subdirectory(analysis)

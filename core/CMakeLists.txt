@@ -4,7 +4,8 @@ add_library(spall_core OBJECT
   AtomicFile.cpp BodyGroups.cpp Bodies.cpp BondLengths.cpp Bonds.cpp Config.cpp Csr.cpp CsvSeries.cpp Json.cpp MemoryBudget.cpp
   Microstructure.cpp Parallel.cpp ParticleCsv.cpp PeriodicRecorder.cpp Placement.cpp Projectile.cpp
   Registry.cpp Rng.cpp RunDirectory.cpp Runner.cpp Scene.cpp SceneFile.cpp Checkpoint.cpp
-  SpatialHash.cpp Stability.cpp StateIO.cpp)
+  SpatialHash.cpp Stability.cpp StateIO.cpp ${SPALL_GIT_HASH_SOURCE})
+add_dependencies(spall_core spall_git_hash)
 target_include_directories(spall_core PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(spall_core PUBLIC Eigen3::Eigen TBB::tbb ${CMAKE_DL_LIBS})
 
