@@ -3,7 +3,7 @@
 # example plugin (plugins/gravity) standalone against it with find_package(spall), and runs the
 # installed spall-run with that plugin on tests/data/gravity_scene.ini.
 #
-#   tools/check_install.sh [build-dir]     (default: build)
+#   tools/check_install.sh [build-dir]     (default: build/release, the README's build)
 #
 # It first brings the build up to date (cmake --build; JOBS=N sets the parallelism, default 2),
 # since cmake --install needs every installed target built.
@@ -13,7 +13,7 @@
 set -euo pipefail
 
 src=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build=$(cd "${1:-$src/build}" && pwd)
+build=$(cd "${1:-$src/build/release}" && pwd)
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/spall-check-install.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
