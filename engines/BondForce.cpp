@@ -158,51 +158,49 @@ void BondForce::addForces(const Scene& s, const State& st, Vec3* f) {
 void BondForce::step(Scene& s) {
   Bonds& b = s.bonds;
   const auto& x = s.bodies.x;
-  // The bond ranges to scan: all but the lattice blocks in which no intact bond is past delta.
-  std::vector<std::pair<std::size_t, std::size_t>> skip, chunks;
-  for (auto& lb : blocks_)
-    if (!lb.anyPastDelta(x.data())) skip.emplace_back(lb.firstBond(), lb.endBond());
-  std::sort(skip.begin(), skip.end());
-  skip.emplace_back(b.size(), b.size());
-  // Find breaks in parallel per fixed chunk, then commit serially in bond order.
+  // Ruptures in ascending bond order, one list per range: a lattice block finds its own on the
+  // site grid if its pre-check finds one (clearing its bits), the other bonds are scanned in
+  // parallel per chunk. Then they are committed serially in that order.
+  std::vector<std::pair<std::size_t, LatticeBonds*>> blocks;
+  for (auto& lb : blocks_) blocks.emplace_back(lb.firstBond(), &lb);
+  std::sort(blocks.begin(), blocks.end());
+  blocks.emplace_back(b.size(), nullptr);
   constexpr std::size_t chunk = 16384;
+  std::vector<std::pair<std::size_t, std::size_t>> ranges;
+  std::vector<LatticeBonds*> blockOf; // per range: its lattice block, or null (general bonds)
   std::size_t from = 0;
-  for (const auto& [first, end] : skip) {
-    for (; from < first; from += chunk) chunks.emplace_back(from, std::min(first, from + chunk));
-    from = end;
+  for (const auto& [first, lb] : blocks) {
+    for (; from < first; from += chunk) {
+      ranges.emplace_back(from, std::min(first, from + chunk));
+      blockOf.push_back(nullptr);
+    }
+    if (!lb) break;
+    ranges.emplace_back(first, lb->endBond());
+    blockOf.push_back(lb);
+    from = lb->endBond();
   }
-  std::vector<std::vector<std::uint32_t>> found(chunks.size());
+  std::vector<std::vector<std::uint32_t>> found(ranges.size());
+  for (std::size_t c = 0; c < ranges.size(); ++c)
+    if (blockOf[c] && blockOf[c]->anyPastDelta(x.data())) blockOf[c]->breakPastDelta(found[c]);
   parallelFor(
-      chunks.size(),
+      ranges.size(),
       [&](std::size_t c) {
-        for (std::size_t k = chunks[c].first; k < chunks[c].second; ++k) {
+        if (blockOf[c]) return;
+        for (std::size_t k = ranges[c].first; k < ranges[c].second; ++k) {
           const Vec3 d = x[b.j[k]] - x[b.i[k]];
           if (b.intact[k] && bondLength(d.x(), d.y(), d.z()) - b.b0[k] > law(k).delta)
             found[c].push_back(static_cast<std::uint32_t>(k));
         }
       },
       1);
-  std::size_t committed = 0;
   for (const auto& list : found)
     for (auto k : list) {
       b.intact[k] = 0;
-      ++committed;
       ++broken_;
       fractureEnergy_ += law(k).ruptureEnergy();
       s.ruptures.push_back({s.stepIndex, s.time, k, s.bodies.id[b.i[k]], s.bodies.id[b.j[k]],
                             0.5 * (x[b.i[k]] + x[b.j[k]]), "tension"});
     }
-  // The lattice path's bits: per bond while few break (a search each), else one pass over the
-  // flags (mass rupture: a third of a block's bonds in one step).
-  for (auto& lb : blocks_) {
-    if (64 * committed > lb.endBond() - lb.firstBond()) {
-      lb.readIntact(b);
-      continue;
-    }
-    for (const auto& list : found)
-      for (auto k : list)
-        if (k >= lb.firstBond() && k < lb.endBond()) lb.breakBond(k);
-  }
 }
 
 void BondForce::addStiffness(const Scene& s, std::vector<double>& rowSum) const {

@@ -150,21 +150,6 @@ void LatticeBonds::readIntact(const Bonds& b) {
   }
 }
 
-void LatticeBonds::breakBond(std::size_t bond) {
-  const auto rel = static_cast<std::uint32_t>(bond - firstBond_);
-  // The body whose forward bonds hold it: the last with bondStart_ <= rel (bodies without
-  // forward bonds share the next one's start).
-  const auto q = static_cast<std::size_t>(
-      std::upper_bound(bondStart_.begin(), bondStart_.end(), rel) - bondStart_.begin() - 1);
-  const std::uint32_t p = site_[q];
-  std::uint32_t rank = rel - bondStart_[q];
-  for (int d = 0; d < kForward; ++d)
-    if ((built_[p] >> d) & 1u && rank-- == 0) {
-      intact_[p] &= static_cast<std::uint16_t>(~(1u << d));
-      return;
-    }
-}
-
 std::size_t LatticeBonds::memoryBytes() const {
   std::size_t n = 4 * (site_.capacity() + bondStart_.capacity() + rowStart_.capacity()) +
                   2 * (built_.capacity() + intact_.capacity()) +
@@ -199,6 +184,33 @@ bool LatticeBonds::anyPastDelta(const Vec3* x) {
       },
       4);
   return std::find(past.begin(), past.end(), 1) != past.end();
+}
+
+void LatticeBonds::breakPastDelta(std::vector<std::uint32_t>& broken) {
+  // Chunks of bodies in body order; a body's forward bonds are consecutive, in direction order.
+  constexpr std::size_t kBodies = 4096;
+  std::vector<std::vector<std::uint32_t>> found((site_.size() + kBodies - 1) / kBodies);
+  parallelFor(
+      found.size(),
+      [&](std::size_t c) {
+        for (std::size_t q = c * kBodies; q < std::min(site_.size(), (c + 1) * kBodies); ++q) {
+          const std::ptrdiff_t p = site_[q];
+          auto k = static_cast<std::uint32_t>(firstBond_ + bondStart_[q]);
+          for (int d = 0; d < kForward; ++d) {
+            if (!((built_[p] >> d) & 1u)) continue;
+            const std::ptrdiff_t j = p + offset_[d];
+            if ((intact_[p] >> d) & 1u &&
+                bondLength(xs_[j] - xs_[p], ys_[j] - ys_[p], zs_[j] - zs_[p]) - b0_[d] >
+                    law_[d].delta) {
+              intact_[p] &= static_cast<std::uint16_t>(~(1u << d));
+              found[c].push_back(k);
+            }
+            ++k;
+          }
+        }
+      },
+      1);
+  for (const auto& list : found) broken.insert(broken.end(), list.begin(), list.end());
 }
 
 void LatticeBonds::addForces(const Vec3* x, Vec3* f) {

@@ -29,12 +29,14 @@ public:
   std::size_t endBond() const { return firstBond_ + bondCount_; }
   // Reads the intact bits from the scene's bond flags (after setup, a restore, or an edit).
   void readIntact(const Bonds& b);
-  void breakBond(std::size_t bond); // a committed rupture of one of the block's bonds
   // Adds the block's bond forces at positions x to f (both indexed by body).
   void addForces(const Vec3* x, Vec3* f);
   // Whether an intact bond of the block is past delta at positions x: one vectorised pass over
-  // the sites, so that BondForce::step scans the block's bonds only when one may break.
+  // the sites, so that BondForce::step looks for the block's ruptures only in steps that have one.
   bool anyPastDelta(const Vec3* x);
+  // Breaks the intact bonds past delta at the positions of the last anyPastDelta (BondForce::step's
+  // rupture commit): clears their bits and appends their bond indices to broken, ascending.
+  void breakPastDelta(std::vector<std::uint32_t>& broken);
   std::size_t memoryBytes() const; // allocated by the arrays
 
 private:
