@@ -140,6 +140,11 @@ LatticeSpec readLattice(Config& c, const Scene& s, std::uint64_t seed) {
       p.integer("material", 0, Range::closed(0, double(s.materials.size()) - 1), "material id"));
   L.bonds = p.boolean("bonds", true, "bond every pair of the 26 lattice neighbours");
   L.group = p.group("group", "particle", "body group of the particles");
+  // A tool is tested against every body by the collider: a block of tools is quadratic.
+  if (s.bodies.groups.isTool(L.group))
+    p.fail("group", "'" + s.bodies.groups.name(L.group) +
+                        "' is a tool group (groups.tools); a lattice is sample particles: give "
+                        "one of groups.particles");
   return L;
 }
 

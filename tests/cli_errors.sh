@@ -155,6 +155,7 @@ R "csv missing" "cannot read particle file" p_missing.ini
 R "csv undeclared group" "group.csv:2: column 'group': unknown body group 'grain' (declared: particle, indenter, projectile" p_group.ini
 # Body groups.
 R "undeclared body group" "lattice.group: unknown body group 'partcle'" good.ini --set lattice.group=partcle
+R "tool group as lattice.group" "lattice.group: 'indenter' is a tool group" good.ini --set lattice.group=indenter
 R "body group declared twice" "groups.tools: body group 'indenter' is declared twice" good.ini --set "groups.tools=indenter indenter"
 # Checkpoints of another format, or damaged: refused before anything is written.
 cp -r out oldformat && printf '\002' | dd of=oldformat/checkpoint.bin bs=1 seek=8 conv=notrunc status=none
