@@ -1,5 +1,6 @@
 #include "core/Scene.hpp"
 #include "core/Error.hpp"
+#include "core/Parallel.hpp"
 #include <algorithm>
 #include <stdexcept>
 
@@ -103,7 +104,11 @@ void Scene::finish() {
 }
 
 void Scene::evaluateForces(const State& s, std::vector<Vec3>& f) {
-  f.assign(bodies.size(), Vec3::Zero());
+  // Zeroed in parallel: a serial fill (2.4 MB at 100k bodies) was a serial part of every
+  // evaluation that the second thread waited through.
+  f.resize(bodies.size());
+  parallelFor(
+      f.size(), [&](std::size_t n) { f[n] = Vec3::Zero(); }, 4096);
   for (auto* e : forceEngines_) e->addForces(*this, s, f.data());
 }
 
