@@ -193,6 +193,11 @@ void BondForce::step(Scene& s) {
         }
       },
       1);
+  // Room for the step's events at once, growing geometrically: no relocation inside the loop.
+  std::size_t events = s.ruptures.size();
+  for (const auto& list : found) events += list.size();
+  if (events > s.ruptures.capacity())
+    s.ruptures.reserve(std::max(events, 2 * s.ruptures.capacity()));
   for (const auto& list : found)
     for (auto k : list) {
       b.intact[k] = 0;

@@ -3,6 +3,7 @@
 #include "core/Scene.hpp"
 #include "core/VectorClones.hpp"
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 
@@ -65,6 +66,20 @@ pastDelta(int n, const double* __restrict x, const double* __restrict y, const d
     past |= bit * (len - b0) > bit * delta; // intact: u > delta; broken: 0 > 0 (or NaN), false
   }
   return past != 0;
+}
+
+// past[i] |= bit d where the intact bond from site i to site i + offset, i in [0, n), is past its
+// rupture stretch: pastDelta's comparison per site, so the commit finds the same bonds.
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void
+markPastDelta(int n, const double* __restrict x, const double* __restrict y,
+              const double* __restrict z, std::ptrdiff_t offset,
+              const std::uint16_t* __restrict bits, int d, double delta, double b0,
+              std::uint16_t* __restrict past) {
+  for (int i = 0; i < n; ++i) {
+    const double len = bondLength(x[i + offset] - x[i], y[i + offset] - y[i], z[i + offset] - z[i]);
+    const double bit = static_cast<double>((bits[i] >> d) & 1u);
+    past[i] |= static_cast<std::uint16_t>((bit * (len - b0) > bit * delta) << d);
+  }
 }
 } // namespace
 
@@ -187,26 +202,30 @@ bool LatticeBonds::anyPastDelta(const Vec3* x) {
 }
 
 void LatticeBonds::breakPastDelta(std::vector<std::uint32_t>& broken) {
-  // Chunks of bodies in body order; a body's forward bonds are consecutive, in direction order.
-  constexpr std::size_t kBodies = 4096;
-  std::vector<std::vector<std::uint32_t>> found((site_.size() + kBodies - 1) / kBodies);
+  // Per plane: the past-delta bits of its sites in one vectorised pass per direction, then its
+  // bodies in body order (a body's forward bonds are consecutive, in direction order).
+  const auto [nx, ny, nz] = cells_;
+  const std::ptrdiff_t firstSite = row_ + 1, planeSites = row_ * (ny - 1) + nx;
+  std::vector<std::vector<std::uint32_t>> found(static_cast<std::size_t>(nz));
   parallelFor(
       found.size(),
-      [&](std::size_t c) {
-        for (std::size_t q = c * kBodies; q < std::min(site_.size(), (c + 1) * kBodies); ++q) {
+      [&](std::size_t iz) {
+        const std::ptrdiff_t s0 = static_cast<std::ptrdiff_t>(iz + 1) * plane_ + firstSite;
+        std::vector<std::uint16_t> past(static_cast<std::size_t>(planeSites), 0);
+        for (int d = 0; d < kForward; ++d)
+          markPastDelta(static_cast<int>(planeSites), xs_.data() + s0, ys_.data() + s0,
+                        zs_.data() + s0, offset_[d], intact_.data() + s0, d, law_[d].delta, b0_[d],
+                        past.data());
+        const std::size_t rows = static_cast<std::size_t>(ny) * iz;
+        for (auto q = rowStart_[rows]; q < rowStart_[rows + static_cast<std::size_t>(ny)]; ++q) {
           const std::ptrdiff_t p = site_[q];
-          auto k = static_cast<std::uint32_t>(firstBond_ + bondStart_[q]);
-          for (int d = 0; d < kForward; ++d) {
-            if (!((built_[p] >> d) & 1u)) continue;
-            const std::ptrdiff_t j = p + offset_[d];
-            if ((intact_[p] >> d) & 1u &&
-                bondLength(xs_[j] - xs_[p], ys_[j] - ys_[p], zs_[j] - zs_[p]) - b0_[d] >
-                    law_[d].delta) {
-              intact_[p] &= static_cast<std::uint16_t>(~(1u << d));
-              found[c].push_back(k);
-            }
-            ++k;
-          }
+          unsigned m = past[static_cast<std::size_t>(p - s0)];
+          if (!m) continue;
+          intact_[p] &= static_cast<std::uint16_t>(~m);
+          const std::uint32_t k = static_cast<std::uint32_t>(firstBond_ + bondStart_[q]);
+          for (; m; m &= m - 1) // bond of direction d: the built ones before it come first
+            found[iz].push_back(
+                k + static_cast<std::uint32_t>(std::popcount(built_[p] & ((m & -m) - 1u))));
         }
       },
       1);
