@@ -139,6 +139,7 @@ S() { try "spall-run: $1 (new dir)" "$2" "$run" "${@:3}" --no-progress --set run
       try "spall-run: $1 (finished run)" "holds a finished run" "$run" "${@:3}" --no-progress; }
 S "duration below one step" "run.duration" good.ini --set run.duration=1e-30
 S "duration too many steps" "run.duration" good.ini --set run.duration=1e6
+S "boundary conditions on an empty group" "boundary_conditions.groups: the scene has no body of group indenter" good.ini --set "engines.list=boundary_conditions collider rk4" --set boundary_conditions.groups=indenter
 S "dt above the limit" "above the critical time step estimate" good.ini --set rk4.dt=1e-9
 # Particles CSV.
 R "coincident spheres" "sphere 1 and sphere 0" p_coincident.ini
