@@ -163,6 +163,15 @@ std::string_view trim(std::string_view s) {
   return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
 }
 
+// A line for an error message: at most 80 bytes, control bytes and non-ASCII as '?' (the file
+// may be binary: no terminal control sequences, no line of megabytes).
+std::string printable(std::string_view s) {
+  std::string out(s.substr(0, 80));
+  for (char& ch : out)
+    if (ch < ' ' || ch > '~') ch = '?';
+  return s.size() > 80 ? out + "..." : out;
+}
+
 std::vector<std::string_view> splitCells(std::string_view line) {
   std::vector<std::string_view> cells;
   for (std::size_t start = 0;;) {
@@ -194,8 +203,7 @@ PhCurve readPhCsv(const std::string& path) {
       column[k] = j;
     }
     if (column[k] == header.size() && k < required)
-      fail(path + ":1: no column '" + names[k] + "' in the header '" + std::string(trim(line)) +
-           "'");
+      fail(path + ":1: no column '" + names[k] + "' in the header '" + printable(trim(line)) + "'");
   }
 
   PhCurve c;

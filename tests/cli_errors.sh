@@ -27,6 +27,7 @@ mkdir -p incomplete leftover && cp nano/ph.csv incomplete/ph.csv && cp nano/ph.c
 cp nano/summary.json leftover/summary.json
 printf 'time,load\n0,0\n' > nodepth.csv
 printf 'time,load,depth\n0,0,0\n1e-9,nan,1e-9\n2e-9,0,0\n3e-9,0,0\n' > nan_ph.csv
+printf '\033[2Jt,l,d%0200d\n0,0,0\n' 0 > control_ph.csv # a header with a terminal escape
 
 csv() { printf 'x,y,z,vx,vy,vz,radius,material,fixed\n%b' "$1" > "$2"; }
 csv '0,0,0,0,0,0,1e-7,0,0\n0,0,0,0,0,0,1e-7,0,0\n' coincident.csv
@@ -196,6 +197,7 @@ A "incomplete run" "not part of a finished run" incomplete/ph.csv
 A "left-over file" "not a file of the finished run" leftover/old.csv
 A "missing column" "no column 'depth'" nodepth.csv --any-file
 A "nan in the curve" "nan_ph.csv:3: column 'load'" nan_ph.csv --any-file
+A "control bytes in the header" "in the header '?[2Jt,l,d0000" control_ph.csv --any-file
 A "bad number" "--theta" nano/ph.csv --theta abc
 A "bad area" "--area" nano/ph.csv --area round
 A "unknown option" "unrecognised option '--frobnicate'" nano/ph.csv --frobnicate
