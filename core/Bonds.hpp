@@ -35,6 +35,10 @@ struct Bonds {
 
 // A committed bond rupture (step, time, pair, midpoint, cause; docs/model.md §3).
 struct RuptureEvent {
+  RuptureEvent() {} // uninitialised: BondForce sizes the log for a step's events, then fills it
+  RuptureEvent(std::int64_t step, double time, std::size_t bond, BodyId a, BodyId b,
+               const Vec3& midpoint, const char* cause)
+      : step(step), time(time), bond(bond), a(a), b(b), midpoint(midpoint), cause(cause) {}
   std::int64_t step;
   double time;
   std::size_t bond;

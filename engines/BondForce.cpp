@@ -160,7 +160,7 @@ void BondForce::step(Scene& s) {
   const auto& x = s.bodies.x;
   // Ruptures in ascending bond order, one list per range: a lattice block finds its own on the
   // site grid if its pre-check finds one (clearing its bits), the other bonds are scanned in
-  // parallel per chunk. Then they are committed serially in that order.
+  // parallel per chunk. Then they are committed in that order.
   std::vector<std::pair<std::size_t, LatticeBonds*>> blocks;
   for (auto& lb : blocks_) blocks.emplace_back(lb.firstBond(), &lb);
   std::sort(blocks.begin(), blocks.end());
@@ -193,19 +193,24 @@ void BondForce::step(Scene& s) {
         }
       },
       1);
-  // Room for the step's events at once, growing geometrically: no relocation inside the loop.
-  std::size_t events = s.ruptures.size();
-  for (const auto& list : found) events += list.size();
-  if (events > s.ruptures.capacity())
-    s.ruptures.reserve(std::max(events, 2 * s.ruptures.capacity()));
-  for (const auto& list : found)
-    for (auto k : list) {
-      b.intact[k] = 0;
-      ++broken_;
-      fractureEnergy_ += law(k).ruptureEnergy();
-      s.ruptures.push_back({s.stepIndex, s.time, k, s.bodies.id[b.i[k]], s.bodies.id[b.j[k]],
-                            0.5 * (x[b.i[k]] + x[b.j[k]]), "tension"});
-    }
+  // Committed in range order: the fracture energy summed serially (its rounding), the events
+  // written in parallel, each at its place in the log (RuptureEvent() leaves them uninitialised).
+  std::vector<std::uint32_t> all;
+  for (const auto& list : found) all.insert(all.end(), list.begin(), list.end());
+  broken_ += all.size();
+  for (const auto k : all) fractureEnergy_ += law(k).ruptureEnergy();
+  const std::size_t first = s.ruptures.size();
+  s.ruptures.resize(first + all.size());
+  parallelFor(
+      all.size(),
+      [&](std::size_t e) {
+        const std::uint32_t k = all[e];
+        b.intact[k] = 0;
+        const Index bi = b.i[k], bj = b.j[k];
+        s.ruptures[first + e] = RuptureEvent(s.stepIndex, s.time, k, s.bodies.id[bi],
+                                             s.bodies.id[bj], 0.5 * (x[bi] + x[bj]), "tension");
+      },
+      4096);
 }
 
 void BondForce::addStiffness(const Scene& s, std::vector<double>& rowSum) const {
