@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -47,7 +48,10 @@ std::string Range::describe() const {
 
 Config Config::fromFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw ConfigError("cannot read scene file '" + path + "'");
+  std::error_code ec; // a directory opens, then reads as an empty scene
+  if (!in || std::filesystem::is_directory(path, ec))
+    throw ConfigError("cannot read scene file '" + path + "'" +
+                      (std::filesystem::is_directory(path, ec) ? " (a directory)" : ""));
   std::stringstream ss;
   ss << in.rdbuf();
   return fromString(ss.str(), path);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -95,7 +96,10 @@ BodyId readId(const std::vector<std::string>& cells, std::size_t c, const std::s
 
 ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
   std::ifstream in(spec.path);
-  if (!in) throw ConfigError("cannot read particle file '" + spec.path + "'");
+  std::error_code ec; // a directory opens, then reads as an empty file
+  if (!in || std::filesystem::is_directory(spec.path, ec))
+    throw ConfigError("cannot read particle file '" + spec.path + "'" +
+                      (std::filesystem::is_directory(spec.path, ec) ? " (a directory)" : ""));
   std::string line;
   if (!std::getline(in, line)) throw ConfigError(spec.path + ": empty file (expected a header)");
   const auto header = splitCsv(line);

@@ -44,6 +44,7 @@ particles() { # scene with a particles CSV
   printf '[run]\nsteps = 2\n[particles_csv]\nfile = %s\n[engines]\nlist = collider hertz_law rk4\n' "$1"
 }
 printf 'x,y,z,vx,vy,vz,radius,material,fixed,group\n0,0,0,0,0,0,1e-7,0,0,grain\n' > group.csv
+particles "$work/out" > p_dir.ini
 for f in coincident near nocol text nan negative material material_huge radius_huge empty missing group; do
   particles "$work/$f.csv" > "p_$f.ini"
 done
@@ -103,6 +104,7 @@ R "material section name" "[material.x]" material_name.ini
 R "material id out of range" "lattice.material" good.ini --set lattice.material=3
 # Scene-file syntax.
 R "missing scene file" "does_not_exist.ini" does_not_exist.ini
+R "scene file is a directory" "cannot read scene file '$work/out' (a directory)" "$work/out"
 R "two scene files, the second missing" "cannot read scene file" good.ini does_not_exist.ini
 R "duplicate section" "duplicate section [lattice]" dup_section.ini
 R "duplicate key" "duplicate key 'lattice.radius'" dup_key.ini
@@ -154,6 +156,7 @@ R "csv huge material" "is not defined" p_material_huge.ini
 R "csv huge radius" "mass that is not finite" p_radius_huge.ini
 R "csv empty" "empty file" p_empty.ini
 R "csv missing" "cannot read particle file" p_missing.ini
+R "csv is a directory" "cannot read particle file '$work/out' (a directory)" p_dir.ini
 R "csv undeclared group" "group.csv:2: column 'group': unknown body group 'grain' (declared: particle, indenter, projectile" p_group.ini
 # Body groups.
 R "undeclared body group" "lattice.group: unknown body group 'partcle'" good.ini --set lattice.group=partcle
