@@ -13,7 +13,8 @@ namespace spall {
 
 class Scene;
 
-inline constexpr std::uint32_t kCheckpointFormat = 4; // 2: no break steps; 3: body groups; 4: b0 table
+// 2: no break steps; 3: body groups; 4: b0 table; 5: the energy guard's state
+inline constexpr std::uint32_t kCheckpointFormat = 5;
 
 struct Checkpoint {
   std::string path;

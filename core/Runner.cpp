@@ -60,6 +60,10 @@ Runner::Runner(Config& cfg, const RunOptions& opt, Registry& reg)
                              "wall-clock seconds between checkpoints (0: none by time); "
                              "writing one never changes the results");
   checkpointAtEnd_ = run.boolean("checkpoint", true, "write a checkpoint at the end of the run");
+  energyGuard_ = run.boolean("energy_guard", true,
+                             "stop a run whose energy balance rises by more than the energy it "
+                             "was given (a step past the stable limit); off for engines whose "
+                             "energy is not in the ledger");
   progress_ = progress_ && run.boolean("progress", true, "progress line on a terminal");
   auto plugins = run.words("plugins", "", "plugin libraries to load (paths)");
   plugins.insert(plugins.end(), opt.plugins.begin(), opt.plugins.end());
@@ -80,7 +84,10 @@ void Runner::execute() {
   std::int64_t total = 0;
   try {
     scene_.setup();
-    if (!resume_.empty()) resume();
+    if (!resume_.empty())
+      resume();
+    else if (energyGuard_)
+      creation_.start(scene_.energy(), elasticEnergyScale(scene_));
     total = duration_ ? stepsFor(*duration_, scene_.dt) : steps_;
   } catch (...) { // a setup error leaves no run directory behind
     scene_ = Scene();
@@ -92,11 +99,13 @@ void Runner::execute() {
   auto lastCheckpoint = t0;
   while ((untilStop_ || scene_.stepIndex < total) && !scene_.stopRequested()) {
     scene_.step();
-    checkStability();
     const auto now = std::chrono::steady_clock::now();
-    if ((checkpointInterval_ > 0 && scene_.stepIndex % checkpointInterval_ == 0) ||
+    const bool checkpoint =
+        (checkpointInterval_ > 0 && scene_.stepIndex % checkpointInterval_ == 0) ||
         (checkpointWall_ > 0 &&
-         std::chrono::duration<double>(now - lastCheckpoint).count() > checkpointWall_)) {
+         std::chrono::duration<double>(now - lastCheckpoint).count() > checkpointWall_);
+    checkStability(checkpoint);
+    if (checkpoint) {
       writeCheckpointNow();
       lastCheckpoint = now;
     }
@@ -123,10 +132,12 @@ void Runner::execute() {
   writeFinalCsv(scene_, scene_.outputDir + "/final.csv");
 }
 
-// The guard runs after every step: a non-finite state or a kinetic-energy runaway ends the run
+// The guard runs after every step: a non-finite state, a kinetic-energy runaway or energy created
+// from nothing ends the run (the energy is checked every EnergyCreation::window steps and before
+// every checkpoint, so that the last checkpoint passed every check)
 // with one line before exploded coordinates reach the collider or the outputs. The throw unwinds
 // the scene, so no output is committed (time series are removed, no summary or final.csv).
-void Runner::checkStability() {
+void Runner::checkStability(bool beforeCheckpoint) {
   const Bodies& b = scene_.bodies;
   std::optional<Index> body = firstNonFinite(b);
   std::string what;
@@ -145,6 +156,14 @@ void Runner::checkStability() {
         "kinetic energy grew %.3g-fold since step %lld (largest: body %lld, |v| %.4g m/s)",
         runaway_.growth(), static_cast<long long>(runaway_.since()),
         static_cast<long long>(b.id[fastest]), b.v[fastest].norm());
+    what = buf;
+  } else if (energyGuard_ && (beforeCheckpoint || scene_.stepIndex % EnergyCreation::window == 0) &&
+             creation_.check(scene_.energy())) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "energy created: the balance rose by %.4g J, %.3g times the %.4g J the run was "
+                  "given (an engine's energy outside the ledger: run.energy_guard = false)",
+                  creation_.created(), creation_.created() / creation_.given(), creation_.given());
     what = buf;
   } else {
     return;
@@ -170,7 +189,7 @@ void Runner::writeCheckpointNow() {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string path = scene_.outputDir + "/checkpoint.bin";
   StateWriter runner;
-  runner.put(runaway_);
+  runner.put(runaway_, creation_);
   // Without the run directory: --resume names it, and a run's checkpoint does not depend on it.
   auto input = input_;
   std::erase_if(input, [](const auto& kv) { return kv.first == "run.output"; });
@@ -201,7 +220,7 @@ void Runner::resume() {
   }
   ck.restore(scene_);
   StateReader r(ck.runner.data(), ck.runner.size(), "checkpoint '" + ck.path + "', runner");
-  r.get(runaway_);
+  r.get(runaway_, creation_);
   resumedFrom_ = scene_.stepIndex;
   lastCheckpoint_ = ck.path + " (step " + std::to_string(scene_.stepIndex) + ")";
 }

@@ -51,7 +51,7 @@ public:
   double wallSeconds() const { return wall_; }
 
 private:
-  void checkStability();
+  void checkStability(bool beforeCheckpoint);
   void writeCheckpointNow();
   void resume();
   Config& cfg_;
@@ -72,6 +72,8 @@ private:
   double checkpointWall_ = 0;
   bool checkpointAtEnd_ = true;
   KineticRunaway runaway_;
+  bool energyGuard_ = true; // run.energy_guard
+  EnergyCreation creation_;
   std::string lastCheckpoint_; // path and step of the last checkpoint written, for the guard
   std::int64_t checkpoints_ = 0, checkpointBytes_ = 0, resumedFrom_ = -1;
   double checkpointSeconds_ = 0; // wall time spent writing checkpoints

@@ -24,12 +24,31 @@ std::optional<Index> firstNonFinite(const Bodies& b) {
   return first;
 }
 
-double criticalTimeStep(const Scene& s) {
-  std::vector<double> rowSum(s.bodies.size(), 0.0), rate(s.bodies.size(), 0.0);
+namespace {
+// Per body the Gershgorin row sum of M^-1/2 K M^-1/2 [1/s^2] and the damping rate [1/s].
+void stiffnessRows(const Scene& s, std::vector<double>& rowSum, std::vector<double>& rate) {
+  rowSum.assign(s.bodies.size(), 0.0);
+  rate.assign(s.bodies.size(), 0.0);
   for (const auto* e : s.forceEngines()) {
     e->addStiffness(s, rowSum);
     e->addDampingRate(s, rate);
   }
+}
+} // namespace
+
+double elasticEnergyScale(const Scene& s) {
+  std::vector<double> rowSum, rate;
+  stiffnessRows(s, rowSum, rate);
+  const Bodies& b = s.bodies;
+  double e = 0;
+  for (std::size_t n = 0; n < rowSum.size(); ++n)
+    if (b.blocked[n] != kBlockAll) e += 0.5 * b.m[n] * rowSum[n] * b.r[n] * b.r[n];
+  return e;
+}
+
+double criticalTimeStep(const Scene& s) {
+  std::vector<double> rowSum, rate;
+  stiffnessRows(s, rowSum, rate);
   double dt = std::numeric_limits<double>::infinity();
   for (std::size_t n = 0; n < rowSum.size(); ++n) {
     if (s.bodies.blocked[n] == kBlockAll || (rowSum[n] <= 0 && rate[n] <= 0)) continue;
@@ -54,6 +73,40 @@ bool KineticRunaway::check(std::int64_t step, double kinetic) {
   last_ = kinetic;
   peak_ = std::max(peak_, kinetic);
   return windows_ >= 3 && growth_ / first_ > factor;
+}
+
+double energyBalance(const EnergyLedger& l) {
+  double t = 0;
+  for (const auto& [k, v] : l.potential) t += v;
+  for (const auto& [k, v] : l.dissipated) t += v;
+  for (const auto& [k, v] : l.externalWork) t -= v;
+  return t;
+}
+
+void EnergyCreation::start(const EnergyLedger& l, double scale) {
+  initial_ = energyBalance(l);
+  floor_ = kFloor * scale;
+  loads_.clear();
+  created_ = 0;
+  given_ = std::abs(initial_) + floor_ + observeLoads(l);
+}
+
+double EnergyCreation::observeLoads(const EnergyLedger& l) {
+  double sum = 0;
+  for (const auto& [name, work] : l.externalWork) {
+    auto it =
+        std::find_if(loads_.begin(), loads_.end(), [&](const auto& p) { return p.first == name; });
+    if (it == loads_.end()) it = loads_.insert(loads_.end(), {name, 0.0});
+    it->second = std::max(it->second, std::abs(work));
+  }
+  for (const auto& [name, largest] : loads_) sum += largest;
+  return sum;
+}
+
+bool EnergyCreation::check(const EnergyLedger& l) {
+  given_ = std::abs(initial_) + floor_ + observeLoads(l);
+  created_ = energyBalance(l) - initial_;
+  return created_ > factor * given_;
 }
 
 } // namespace spall

@@ -13,7 +13,20 @@
 //     can multiply E by at most (1 / (1 - 2^(-1/p)))^p (6e5 for p = 6; a ramped load from rest
 //     gives p = 4, 1.6e3). A window starting below kRest of the run's largest kinetic energy so
 //     far counts as a start from rest too (a run can come to rest and move again).
+//   * EnergyCreation: energy made from nothing. The balance total = kinetic + stored + dissipated
+//     - external work stays constant up to the integrator's error (4e-6 of the indenter's work in
+//     the default nanoindentation). A step far past the limit can create energy in one burst and
+//     then stay bounded (every bond breaks in the first steps, the fragments fly apart freely):
+//     the kinetic energy stops growing, so KineticRunaway misses it (10x the critical step on a
+//     bonded block). Checked every `window` steps (the Runner also checks before a checkpoint):
+//     unstable when the balance rose above its value
+//     at the start by more than `factor` times the energy the run was given, |total at the start|
+//     plus each load's largest |external work| so far, plus kFloor times the elastic energy scale
+//     (a block at rest holds only rounding-level energies, which its rounding noise outgrows). Only
+//     a rise counts: an engine whose dissipation is not in the ledger makes the balance fall, never
+//     rise.
 #include "core/Bodies.hpp"
+#include "core/Engine.hpp"
 #include "core/StateIO.hpp"
 #include <optional>
 
@@ -54,6 +67,34 @@ private:
   double growth_ = 1, first_ = 1; // product over the growing windows; the first one's factor
   std::int64_t since_ = 0, windows_ = 0;
   double peak_ = 0; // largest kinetic energy at a window end
+};
+
+// total = kinetic + stored + dissipated - external work (the balance of energy.csv).
+double energyBalance(const EnergyLedger& l);
+// Sum over the free bodies of 1/2 m omega^2 r^2 (omega^2 the Gershgorin bound of criticalTimeStep):
+// the elastic energy of moving every body by its own radius against its neighbours [J].
+double elasticEnergyScale(const Scene& s);
+
+class EnergyCreation {
+public:
+  static constexpr std::int64_t window = 100;
+  static constexpr double factor = 1;
+  static constexpr double kFloor = 1e-9; // of elasticEnergyScale
+  void start(const EnergyLedger& l, double scale);
+  bool check(const EnergyLedger& l);          // true once energy was created
+  double created() const { return created_; } // balance rise [J] at the last check
+  double given() const { return given_; }     // energy given to the run so far [J]
+  friend void write(StateWriter& w, const EnergyCreation& e) {
+    w.put(e.initial_, e.floor_, e.given_, e.created_, e.loads_);
+  }
+  friend void read(StateReader& r, EnergyCreation& e) {
+    r.get(e.initial_, e.floor_, e.given_, e.created_, e.loads_);
+  }
+
+private:
+  double observeLoads(const EnergyLedger& l); // updates loads_, returns their sum
+  double initial_ = 0, floor_ = 0, given_ = 0, created_ = 0;
+  std::vector<std::pair<std::string, double>> loads_; // largest |external work| per load
 };
 
 } // namespace spall

@@ -3,6 +3,7 @@
 #include "core/Json.hpp"
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
+#include "core/Stability.hpp"
 #include <algorithm>
 #include <cmath>
 
@@ -16,14 +17,6 @@ double get(const std::map<std::string, double>& m, const std::string& k) {
 } // namespace
 
 EnergyTracker::EnergyTracker(Params& p) : PeriodicRecorder(p, 100, "rows of energy.csv") {}
-
-double EnergyTracker::total(const EnergyLedger& l) {
-  double t = 0;
-  for (const auto& [k, v] : l.potential) t += v;
-  for (const auto& [k, v] : l.dissipated) t += v;
-  for (const auto& [k, v] : l.externalWork) t -= v;
-  return t;
-}
 
 bool EnergyTracker::hasColumn(const Terms terms, const std::string& key) const {
   return std::any_of(columns_.begin(), columns_.end(),
@@ -45,12 +38,12 @@ void EnergyTracker::open(Scene& s) {
                                                                        : c.key);
   names.push_back("total");
   csv_.open(s.outputDir + "/energy.csv", names);
-  initial_ = total(l);
+  initial_ = energyBalance(l);
 }
 
 void EnergyTracker::record(const Scene& s) {
   const EnergyLedger l = s.energy();
-  last_ = total(l);
+  last_ = energyBalance(l);
   maxDrift_ = std::max(maxDrift_, std::abs(last_ - initial_));
   std::vector<double> row{static_cast<double>(s.stepIndex), s.time};
   for (const Column& c : columns_) row.push_back(get(l.*c.terms, c.key));

@@ -16,7 +16,6 @@ class EnergyTracker : public PeriodicRecorder {
 public:
   explicit EnergyTracker(Params& p);
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
-  static double total(const EnergyLedger& l);
   SPALL_ENGINE_STATE(csv_, initial_, last_, maxDrift_, lastStep_)
 
 private:

@@ -21,13 +21,18 @@ expect_error() {
     echo "ok   $name: $(cat err.txt)"
   fi
 }
-# The run stopped by the guard: nothing committed but its checkpoint, which resumes to its step.
-stopped_cleanly() {
+# The run stopped by the guard committed no result (and left no temporary file).
+nothing_committed() {
   local name=$1 dir=$2
   for f in summary.json final.csv energy.csv; do
     [ ! -e "$dir/$f" ] || bad "$name: left $f behind"
   done
   [ -z "$(find "$dir" -name '*.tmp*')" ] || bad "$name: left temporary files"
+}
+# ...but its checkpoint, which resumes to its step.
+stopped_cleanly() {
+  local name=$1 dir=$2
+  nothing_committed "$name" "$dir"
   local step
   step=$(sed -n 's/.*last good checkpoint: .*checkpoint.bin (step \([0-9]*\)).*/\1/p' err.txt)
   [ -n "$step" ] || { bad "$name: no checkpoint named"; return; }
@@ -51,18 +56,30 @@ awk -F, 'NR == 1 { for (k = 1; k <= NF; ++k) hdr[k] = $k; if ($0 !~ /,drag,/) { 
 # rate dt = 3: the critical step includes the drag (2 / rate), so dt is refused at setup...
 expect_error "drag past its stable rate" "above the critical time step estimate 6.66" \
   "$scene" --plugin "$drag" --set drag.rate=3e6 --set run.output="$work/refused"
-# ...and forced, the velocity doubles every step until the guard stops the run.
-expect_error "forced drag run" "unstable run stopped at step .*body 0.*stable dt estimate 6.66.*e-07 s at setup.*; last good checkpoint: .*checkpoint.bin" \
+# ...and forced, the velocity doubles every step: the energy balance rises at once...
+expect_error "forced drag run" "unstable run stopped at step 10 .*energy created: .*stable dt estimate 6.66.*e-07 s at setup" \
   "$scene" --plugin "$drag" --set drag.rate=3e6 --set velocity_verlet.force_dt=true \
   --set run.output="$work/forced"
-stopped_cleanly "forced drag run" "$work/forced"
+nothing_committed "forced drag run" "$work/forced"
+# ...and without the energy check the kinetic energy's runaway growth stops the run.
+expect_error "forced drag run, kinetic runaway" "unstable run stopped at step .*kinetic energy grew.*body 0.*stable dt estimate 6.66.*e-07 s at setup.*; last good checkpoint: .*checkpoint.bin" \
+  "$scene" --plugin "$drag" --set drag.rate=3e6 --set velocity_verlet.force_dt=true \
+  --set run.energy_guard=false --set run.output="$work/forced_kinetic"
+stopped_cleanly "forced drag run, kinetic runaway" "$work/forced_kinetic"
 # A forced dt above the limit without any velocity-dependent force: a dense bonded block at 3.1x
 # its 6.47 ps critical step, touched by a particle at 0.1 mm/s; the disturbance grows
-# geometrically until the guard stops the run. (At 10x, or with a 1 m/s touch, bonds break within
-# a few steps and the state stays bounded: the guard, which looks for non-finite values and
-# runaway growth, lets such a run finish.)
+# geometrically until the guard stops the run.
 printf '[run]\nsteps = 400\ncheckpoint_interval = 10\n[lattice]\nsize = 464e-9 464e-9 464e-9\nradius = 58e-9\n[sphere.touch]\ngroup = particle\nradius = 58e-9\nposition = 232e-9 232e-9 1e-6\nvelocity = 0 0 -1e-4\ntouch = true\n[engines]\nlist = collider bond_force hertz_law rk4 energy_tracker\n[rk4]\ndt = 2e-11\nforce_dt = true\n' > block.ini
 expect_error "forced dt above the limit" "unstable run stopped at step .*stable dt estimate 6.47.*e-12 s at setup.*; last good checkpoint: .*checkpoint.bin" \
   block.ini --set run.output="$work/forced_dt"
 stopped_cleanly "forced dt above the limit" "$work/forced_dt"
+# At 10x, every bond breaks within a few steps and the state stays bounded (no runaway growth):
+# the energy balance rose 5e17-fold above the energy the run was given. Caught at the first
+# check, before the first checkpoint, so none is named.
+expect_error "forced dt 10x the limit" "unstable run stopped at step 10 .*energy created: .*run.energy_guard = false.*stable dt estimate 6.47.*e-12 s at setup.*; last good checkpoint: none" \
+  block.ini --set rk4.dt=6.5e-11 --set run.output="$work/forced_dt10"
+nothing_committed "forced dt 10x the limit" "$work/forced_dt10"
+# The same run with the energy guard off finishes (the check is the energy guard's alone).
+"$exe" block.ini --set rk4.dt=6.5e-11 --set run.energy_guard=false --set run.output="$work/unguarded" \
+  --no-progress >/dev/null 2>&1 || { echo "FAIL: 10x run with run.energy_guard = false did not finish"; fail=1; }
 exit $fail
