@@ -88,25 +88,28 @@ void EnergyCreation::start(const EnergyLedger& l, double scale) {
   floor_ = kFloor * scale;
   loads_.clear();
   created_ = 0;
-  given_ = std::abs(initial_) + floor_ + observeLoads(l);
+  observeLoads(l);
 }
 
-double EnergyCreation::observeLoads(const EnergyLedger& l) {
-  double sum = 0;
+void EnergyCreation::observeLoads(const EnergyLedger& l) {
   for (const auto& [name, work] : l.externalWork) {
     auto it =
         std::find_if(loads_.begin(), loads_.end(), [&](const auto& p) { return p.first == name; });
     if (it == loads_.end()) it = loads_.insert(loads_.end(), {name, 0.0});
     it->second = std::max(it->second, std::abs(work));
   }
+}
+
+double EnergyCreation::given() const {
+  double sum = std::abs(initial_) + floor_;
   for (const auto& [name, largest] : loads_) sum += largest;
   return sum;
 }
 
 bool EnergyCreation::check(const EnergyLedger& l) {
-  given_ = std::abs(initial_) + floor_ + observeLoads(l);
+  observeLoads(l);
   created_ = energyBalance(l) - initial_;
-  return created_ > factor * given_;
+  return created_ > factor * given();
 }
 
 } // namespace spall

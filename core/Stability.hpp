@@ -83,17 +83,16 @@ public:
   void start(const EnergyLedger& l, double scale);
   bool check(const EnergyLedger& l);          // true once energy was created
   double created() const { return created_; } // balance rise [J] at the last check
-  double given() const { return given_; }     // energy given to the run so far [J]
+  double given() const;                       // energy given to the run so far [J]
   friend void write(StateWriter& w, const EnergyCreation& e) {
-    w.put(e.initial_, e.floor_, e.given_, e.created_, e.loads_);
+    w.put(e.initial_, e.floor_, e.loads_);
   }
-  friend void read(StateReader& r, EnergyCreation& e) {
-    r.get(e.initial_, e.floor_, e.given_, e.created_, e.loads_);
-  }
+  friend void read(StateReader& r, EnergyCreation& e) { r.get(e.initial_, e.floor_, e.loads_); }
 
 private:
-  double observeLoads(const EnergyLedger& l); // updates loads_, returns their sum
-  double initial_ = 0, floor_ = 0, given_ = 0, created_ = 0;
+  void observeLoads(const EnergyLedger& l); // each load's largest |external work| into loads_
+  double initial_ = 0, floor_ = 0;
+  double created_ = 0; // of the last check (read only right after it: not saved)
   std::vector<std::pair<std::string, double>> loads_; // largest |external work| per load
 };
 
