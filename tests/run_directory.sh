@@ -50,8 +50,10 @@ kill_midway() { # pattern of a temporary file, command...
 digest() { (cd "$1" && find . -type f ! -name summary.json -print0 | sort -z | xargs -0 sha256sum); }
 
 # 1. kill -9 during a run, then a rerun.
-scene "$work/whole" 300 > whole.ini
-scene "$work/killed" 300 > killed.ini
+# 3000 steps, about 2 s on one idle core: long enough that the kill 0.3 s after the run's first
+# temporary file lands mid-run (300 steps took 0.2 s once the bond pass was vectorised).
+scene "$work/whole" 3000 > whole.ini
+scene "$work/killed" 3000 > killed.ini
 "$run" whole.ini --threads 1 --no-progress >/dev/null 2>&1 || bad "the uninterrupted run failed"
 if kill_midway "$work/killed/energy.csv.tmp*" "$run" killed.ini --threads 1 --no-progress; then
   [ -f killed/summary.json ] && bad "a killed run has summary.json"
