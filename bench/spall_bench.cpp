@@ -31,6 +31,13 @@
 // same way. Each size/thread case runs 3 repetitions (aggregates: mean, median, stddev, cv, min).
 // The 106^3 block (about 1M particles) runs the Verlet and RK4 steps once more, 1 repetition, as
 // the scaling row (tools/bench.sh filters it out with SPALL_BENCH_NO_MILLION=1).
+//
+// Profiling the timed work alone: perf started with its events disabled and a control fifo pair,
+// given to the benchmark too, which enables the events right before each timed region and
+// disables them right after (waiting for perf's ack), so the scene build and the restores between
+// iterations leave no samples:
+//   mkfifo /tmp/ctl /tmp/ack; export SPALL_BENCH_PERF_CONTROL=/tmp/ctl,/tmp/ack
+//   perf record -D -1 --control fifo:/tmp/ctl,/tmp/ack -e cpu-clock -g spall_bench --benchmark_...
 #include "core/Config.hpp"
 #include "core/Microstructure.hpp"
 #include "core/Parallel.hpp"
@@ -43,6 +50,7 @@
 #include <benchmark/benchmark.h>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <malloc.h>
 #include <map>
@@ -129,10 +137,12 @@ struct Fixture {
     intact = scene.bonds.intact;
     overlapping = overlappingContacts(scene);
   }
-  // Back to the state right after setup (bond flags included); the rupture log is emptied.
+  // Back to the state right after setup. The bond flags change only with a rupture (each one is
+  // logged): restored, and the rupture log emptied, only after a step that broke bonds.
   void restore() {
     std::copy(x.begin(), x.end(), scene.bodies.x.begin());
     std::copy(v.begin(), v.end(), scene.bodies.v.begin());
+    if (scene.ruptures.empty()) return;
     std::copy(intact.begin(), intact.end(), scene.bonds.intact.begin());
     scene.find<BondForce>()->readIntact(scene);
     scene.ruptures.clear();
@@ -151,6 +161,40 @@ Fixture& fixture(int sites, Kind kind) {
   auto& slot = cache[{sites, kind}];
   if (!slot) slot = std::make_unique<Fixture>(sites, kind);
   return *slot;
+}
+
+// The perf control of SPALL_BENCH_PERF_CONTROL=CTL,ACK (see the top); without it, no-ops.
+class PerfControl {
+public:
+  PerfControl() {
+    const char* spec = std::getenv("SPALL_BENCH_PERF_CONTROL");
+    if (!spec) return;
+    const std::string fifos(spec);
+    const auto comma = fifos.find(',');
+    if (comma != std::string::npos) {
+      ctl_ = std::fopen(fifos.substr(0, comma).c_str(), "w");
+      ack_ = std::fopen(fifos.substr(comma + 1).c_str(), "r");
+    }
+    if (!ctl_ || !ack_) throw std::runtime_error("SPALL_BENCH_PERF_CONTROL: needs CTL,ACK fifos");
+  }
+  void enable() { send("enable"); }
+  void disable() { send("disable"); }
+
+private:
+  void send(const char* command) {
+    if (!ctl_) return;
+    std::fprintf(ctl_, "%s\n", command);
+    std::fflush(ctl_);
+    char ack[16];
+    if (!std::fgets(ack, sizeof ack, ack_)) throw std::runtime_error("perf control: no ack");
+  }
+  std::FILE* ctl_ = nullptr;
+  std::FILE* ack_ = nullptr;
+};
+
+PerfControl& perf() {
+  static PerfControl control;
+  return control;
 }
 
 double seconds(Clock::time_point a, Clock::time_point b) {
@@ -178,9 +222,11 @@ template <class E> double timeForceEngine(benchmark::State& st, Fixture*& fxOut)
   const State state{s.bodies.x.data(), s.bodies.v.data(), s.time};
   double total = 0;
   for (auto _ : st) {
+    perf().enable();
     const auto t0 = Clock::now();
     engine.addForces(s, state, f.data());
     const auto t1 = Clock::now();
+    perf().disable();
     benchmark::ClobberMemory();
     st.SetIterationTime(seconds(t0, t1));
     total += seconds(t0, t1);
@@ -219,9 +265,11 @@ void runSteps(benchmark::State& st, Kind kind) {
   double total = 0, breaks = 0;
   for (auto _ : st) {
     fx.restore();
+    perf().enable();
     const auto t0 = Clock::now();
     s.step();
     const auto t1 = Clock::now();
+    perf().disable();
     st.SetIterationTime(seconds(t0, t1));
     total += seconds(t0, t1);
     breaks += static_cast<double>(s.ruptures.size());
