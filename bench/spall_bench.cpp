@@ -30,7 +30,8 @@
 // BM_Rk4Step restores its state before each iteration too, so the two RK4 cases are measured the
 // same way. Each size/thread case runs 3 repetitions (aggregates: mean, median, stddev, cv, min).
 // The 106^3 block (about 1M particles) runs the Verlet and RK4 steps once more, 1 repetition, as
-// the scaling row (tools/bench.sh filters it out with SPALL_BENCH_NO_MILLION=1).
+// the scaling row (tools/bench.sh filters it out with SPALL_BENCH_NO_MILLION=1). Every step
+// benchmark steps once untimed before its timed steps (runSteps).
 //
 // Profiling the timed work alone: perf started with its events disabled and a control fifo pair,
 // given to the benchmark too, which enables the events right before each timed region and
@@ -220,6 +221,7 @@ template <class E> double timeForceEngine(benchmark::State& st, Fixture*& fxOut)
   auto& engine = fx.engine<E>();
   std::vector<Vec3> f(s.bodies.size(), Vec3::Zero());
   const State state{s.bodies.x.data(), s.bodies.v.data(), s.time};
+  engine.addForces(s, state, f.data()); // untimed: first touches (see runSteps)
   double total = 0;
   for (auto _ : st) {
     perf().enable();
@@ -262,6 +264,11 @@ void runSteps(benchmark::State& st, Kind kind) {
   ThreadLimit limit(threads);
   Fixture& fx = fixture(static_cast<int>(st.range(0)), kind);
   Scene& s = fx.scene;
+  // One untimed step first: the first step after setup touches the integrator's and the engines'
+  // work arrays for the first time (page faults: about 150 MB at 1M particles, as long as a
+  // step), a cost of a run's start, not of a step. The 1M row times only 3 steps.
+  fx.restore();
+  s.step();
   double total = 0, breaks = 0;
   for (auto _ : st) {
     fx.restore();
