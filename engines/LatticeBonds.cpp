@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 
 namespace spall {
@@ -31,16 +32,54 @@ bondCoefficients(int n, const double* __restrict x, const double* __restrict y,
   }
 }
 
+// Eight doubles as one value (a GCC vector: one zmm register, or two ymm / four xmm in the narrower
+// clones); unaligned loads and stores through memcpy.
+using Lanes = double __attribute__((vector_size(64)));
+constexpr int kLanes = 8;
+// (By reference: a function returning a 64-byte vector changes the ABI in the baseline clone.)
+inline const Lanes& load(Lanes& v, const double* p) {
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(double* p, const Lanes& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
 // f[i] = sum over the 26 bonds e of site i, in the order e, of coef[e][i] (x_{i + offset[e]} -
-// x_i), for the sites [0, n) of a row chunk: the general path's per-body gather, operation for
-// operation. The bond loop is unrolled, so each site's sums stay in registers across its bonds.
+// x_i), for the sites [0, n) of a plane: the general path's per-body gather, operation for
+// operation. Blocks of kBlock x 8 sites keep their sums in registers while the loop runs over the
+// bonds, so each bond's pointer and offset are loaded once per block (with the bond loop unrolled
+// and the sites vectorised by g++, the 104 streams' pointers did not fit in registers: half the
+// loads were pointer reloads and spilled coefficients).
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
 sumBonds(int n, const double* __restrict x, const double* __restrict y, const double* __restrict z,
          const std::ptrdiff_t* __restrict offset, const double* const* __restrict coef,
          double* __restrict fx, double* __restrict fy, double* __restrict fz) {
-  for (int i = 0; i < n; ++i) {
+  constexpr int kBlock = 2, kSites = kBlock * kLanes;
+  int i = 0;
+  for (; i + kSites <= n; i += kSites) {
+    Lanes sx[kBlock] = {}, sy[kBlock] = {}, sz[kBlock] = {};
+    for (int e = 0; e < 2 * LatticeBonds::kForward; ++e) {
+      const double* c = coef[e] + i;
+      const std::ptrdiff_t o = offset[e] + i;
+#pragma GCC unroll 4
+      for (int k = 0; k < kBlock; ++k) {
+        const int s = i + k * kLanes;
+        Lanes ck, a, b;
+        load(ck, c + k * kLanes);
+        sx[k] += ck * (load(a, x + o + k * kLanes) - load(b, x + s));
+        sy[k] += ck * (load(a, y + o + k * kLanes) - load(b, y + s));
+        sz[k] += ck * (load(a, z + o + k * kLanes) - load(b, z + s));
+      }
+    }
+#pragma GCC unroll 4
+    for (int k = 0; k < kBlock; ++k) {
+      const int s = i + k * kLanes;
+      store(fx + s, sx[k]), store(fy + s, sy[k]), store(fz + s, sz[k]);
+    }
+  }
+  for (; i < n; ++i) {
     double sx = 0, sy = 0, sz = 0;
-#pragma GCC unroll 26
     for (int e = 0; e < 2 * LatticeBonds::kForward; ++e) {
       const double c = coef[e][i];
       sx += c * (x[i + offset[e]] - x[i]);
@@ -251,13 +290,16 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
       [&](std::size_t slab) {
         const int z0 = static_cast<int>(nz * slab / slabs),
                   z1 = static_cast<int>(nz * (slab + 1) / slabs);
-        std::vector<double>& window = window_.local(); // [plane parity][direction][in-plane site]
-        window.resize(static_cast<std::size_t>(2 * kForward * plane));
+        // [plane parity][direction][in-plane site], then the plane's sums fx, fy, fz
+        std::vector<double>& window = window_.local();
+        window.resize(static_cast<std::size_t>((2 * kForward + 3) * plane));
         auto coefOf = [&](std::ptrdiff_t zPadded, int d) {
           return window.data() + ((zPadded & 1) * kForward + d) * plane;
         };
+        double* fx = window.data() + 2 * kForward * plane;
+        double *fy = fx + plane, *fz = fy + plane;
         for (std::ptrdiff_t Z = z0; Z <= z1; ++Z) { // padded plane Z holds iz = Z - 1
-          const std::ptrdiff_t first = Z * plane, s0 = first + firstSite;
+          const std::ptrdiff_t s0 = Z * plane + firstSite;
           for (int d = 0; d < kForward; ++d)
             if (Z == 0)
               std::fill_n(coefOf(Z, d) + firstSite, planeSites, 0.0);
@@ -265,31 +307,25 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
               bondCoefficients(static_cast<int>(planeSites), xs + s0, ys + s0, zs + s0, offset_[d],
                                bits + s0, d, law_[d], b0_[d], coefOf(Z, d) + firstSite);
           if (Z == z0) continue;
-          for (std::ptrdiff_t iy = 0; iy < ny; ++iy) {
-            const std::size_t r = static_cast<std::size_t>(iy + ny * (Z - 1));
-            constexpr int kChunk = 128;
-            for (int c = 0; c < nx; c += kChunk) {
-              const int n = std::min(kChunk, nx - c);
-              const std::ptrdiff_t inPlane = 1 + c + row * (iy + 1), p = first + inPlane;
-              // Ascending bond index per site: bonds from backward neighbours (held by the
-              // neighbour, the farthest first), then the site's own forward bonds.
-              std::array<std::ptrdiff_t, 2 * kForward> offset;
-              std::array<const double*, 2 * kForward> coef;
-              for (int d = 0; d < kForward; ++d) {
-                const std::ptrdiff_t dz = dz_[d]; // 1: held by the plane below
-                const int back = kForward - 1 - d, forward = kForward + d;
-                offset[back] = -offset_[d], offset[forward] = offset_[d];
-                coef[back] = coefOf(Z - dz, d) + inPlane - (offset_[d] - dz * plane);
-                coef[forward] = coefOf(Z, d) + inPlane;
-              }
-              double fx[kChunk], fy[kChunk], fz[kChunk];
-              sumBonds(n, xs + p, ys + p, zs + p, offset.data(), coef.data(), fx, fy, fz);
-              for (auto q = rowStart_[r]; q < rowStart_[r + 1]; ++q) {
-                const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(site_[q]) - p;
-                if (i >= 0 && i < n)
-                  f[firstBody_ + static_cast<Index>(q)] += Vec3(fx[i], fy[i], fz[i]);
-              }
-            }
+          // All sites from the plane's first to its last, the halo columns between its rows
+          // included (their sums are not read). Ascending bond index per site: bonds from
+          // backward neighbours (held by the neighbour, the farthest first), then the site's own
+          // forward bonds.
+          std::array<std::ptrdiff_t, 2 * kForward> offset;
+          std::array<const double*, 2 * kForward> coef;
+          for (int d = 0; d < kForward; ++d) {
+            const std::ptrdiff_t dz = dz_[d]; // 1: held by the plane below
+            const int back = kForward - 1 - d, forward = kForward + d;
+            offset[back] = -offset_[d], offset[forward] = offset_[d];
+            coef[back] = coefOf(Z - dz, d) + firstSite - (offset_[d] - dz * plane);
+            coef[forward] = coefOf(Z, d) + firstSite;
+          }
+          sumBonds(static_cast<int>(planeSites), xs + s0, ys + s0, zs + s0, offset.data(),
+                   coef.data(), fx, fy, fz);
+          const std::size_t rows = static_cast<std::size_t>(ny * (Z - 1));
+          for (auto q = rowStart_[rows]; q < rowStart_[rows + static_cast<std::size_t>(ny)]; ++q) {
+            const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(site_[q]) - s0;
+            f[firstBody_ + static_cast<Index>(q)] += Vec3(fx[i], fy[i], fz[i]);
           }
         }
       },
