@@ -1,31 +1,64 @@
 #include "engines/LocalDamper.hpp"
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
+#include "core/VectorClones.hpp"
+#include <algorithm>
+#include <cmath>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
 namespace spall {
 
+namespace {
+constexpr std::size_t kBlock = 2048; // bodies per reduce leaf, and per power buffer
+
+// For the bodies [0, n): f += F_D, power[i] = F_D . v of body i (0 if undamped), F_D,k = -alpha
+// sign(v_k) |F_k| on the damped components (damped[group[i]] = 1 and k not blocked), 0 on the
+// others. Operation for operation the former scalar loop (F_D . v left to right, as Eigen's dot),
+// with blends instead of branches: the signs of the velocity are random, so branches mispredict.
+// A free function over restrict pointers, so that g++ vectorises it (core/VectorClones.hpp; the
+// AVX2 and AVX-512 clones: the SSE2 one stays scalar, g++ 12 does not emulate the group gather).
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void
+damp(std::size_t n, double alpha, const double* __restrict damped, const GroupId* __restrict group,
+     const std::uint8_t* __restrict blocked, const double* __restrict v, double* __restrict f,
+     double* __restrict power) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double on = damped[group[i]]; // 1 or 0
+    const unsigned blockedBits = blocked[i];
+    double p = 0;
+#pragma GCC unroll 3
+    for (unsigned k = 0; k < 3; ++k) {
+      const double vk = v[3 * i + k], fk = f[3 * i + k];
+      const double sign = static_cast<double>(vk > 0) - static_cast<double>(vk < 0);
+      const bool active = ((blockedBits >> k) & 1u) == 0 && on != 0;
+      const double fd = blend(active, -alpha * sign * std::abs(fk), 0.0);
+      f[3 * i + k] = blend(on != 0, fk + fd, fk);
+      p = k == 0 ? fd * vk : p + fd * vk;
+    }
+    power[i] = blend(on != 0, p, 0.0);
+  }
+}
+} // namespace
+
 LocalDamper::LocalDamper(Params& p)
-    : alpha_(p.real("alpha", 0.7, Range::halfOpen(0, 1), "damping coefficient alpha [-]")),
-      damps_(p.groupSet("groups", "particle indenter", "body groups that are damped")) {}
+    : alpha_(p.real("alpha", 0.7, Range::halfOpen(0, 1), "damping coefficient alpha [-]")) {
+  const auto groups = p.groupSet("groups", "particle indenter", "body groups that are damped");
+  damps_.assign(groups.begin(), groups.end());
+}
 
 void LocalDamper::addForces(const Scene& s, const State& st, Vec3* f) {
-  const auto& group = s.bodies.group;
-  const auto& blocked = s.bodies.blocked;
-  auto sign = [](double v) { return (v > 0) - (v < 0); };
+  const Bodies& b = s.bodies;
   // Deterministic reduce: fixed splitting, so the power sum does not depend on the thread count.
+  // Each leaf sums its bodies' powers in body order (an undamped body adds 0: no change).
   lastPower_ = tbb::parallel_deterministic_reduce(
-      tbb::blocked_range<std::size_t>(0, s.bodies.size(), 2048), 0.0,
+      tbb::blocked_range<std::size_t>(0, b.size(), kBlock), 0.0,
       [&](const auto& r, double power) {
-        for (std::size_t n = r.begin(); n != r.end(); ++n) {
-          if (!damps_[group[n]]) continue;
-          Vec3 fd;
-          // A blocked component has a prescribed velocity: no damping force, no fictitious power.
-          for (int k = 0; k < 3; ++k)
-            fd[k] = (blocked[n] >> k & 1u) ? 0.0 : -alpha_ * sign(st.v[n][k]) * std::abs(f[n][k]);
-          f[n] += fd;
-          power += fd.dot(st.v[n]);
+        double buf[kBlock];
+        for (std::size_t first = r.begin(); first < r.end(); first += kBlock) {
+          const std::size_t n = std::min(kBlock, r.end() - first);
+          damp(n, alpha_, damps_.data(), b.group.data() + first, b.blocked.data() + first,
+               st.v[first].data(), f[first].data(), buf);
+          for (std::size_t i = 0; i < n; ++i) power += buf[i];
         }
         return power;
       },

@@ -24,9 +24,9 @@ public:
 
 private:
   double alpha_;
-  std::vector<std::uint8_t> damps_; // by GroupId
-  double lastPower_ = 0;            // sum F_D . v of the last evaluation (<= 0)
-  double dissipated_ = 0;           // integrated with the integrator's weights [J]
+  std::vector<double> damps_; // by GroupId: 1 damped, 0 not (doubles: the vector pass gathers)
+  double lastPower_ = 0;      // sum F_D . v of the last evaluation (<= 0)
+  double dissipated_ = 0;     // integrated with the integrator's weights [J]
 };
 
 } // namespace spall

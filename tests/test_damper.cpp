@@ -1,7 +1,9 @@
 // Local non-viscous damping (docs/model.md §5, thesis eq. 4.18).
 #include "TestScene.hpp"
 #include "engines/LocalDamper.hpp"
+#include <bit>
 #include <catch2/catch.hpp>
+#include <cmath>
 
 using namespace spall;
 
@@ -51,4 +53,56 @@ dt = 1e-12
   for (int k = 0; k < 100; ++k) s->step();
   CHECK(s->bodies.v[0] == Vec3(1, -2, 3));
   CHECK(s->bodies.x[0].isApprox(Vec3(1, -2, 3) * s->time, 1e-12));
+}
+
+TEST_CASE("damping force and power per body: eq. 4.18 on damped, unblocked components, bitwise") {
+  // Several reduce blocks (2048 bodies); undamped (projectile) and blocked bodies, zero velocity
+  // components and signed zero forces among them.
+  Scene s;
+  const GroupId projectile = *s.bodies.groups.find("projectile");
+  Rng rng(7);
+  auto draw = [&](int n, int zeroEvery) {
+    Vec3 u;
+    for (int k = 0; k < 3; ++k)
+      u[k] = (n + k) % zeroEvery == 0 ? (k ? -0.0 : 0.0) : 2 * rng.uniform() - 1;
+    return u;
+  };
+  std::vector<Vec3> f;
+  for (int n = 0; n < 5000; ++n) {
+    BodySpec b;
+    b.mass = b.radius = 1;
+    b.group = n % 7 == 0 ? projectile : GroupId{0};
+    b.blocked = static_cast<std::uint8_t>(n % 3 == 0 ? n % 8 : kFreeDof);
+    b.v = draw(n, 11);
+    s.bodies.add(b);
+    f.push_back(draw(n, 13));
+  }
+  Config c = Config::fromString("[local_damper]\nalpha = 0.7\n", "test");
+  Params p(c, "local_damper");
+  LocalDamper damper(p);
+  std::vector<Vec3> want = f;
+  double power = 0;
+  for (std::size_t n = 0; n < f.size(); ++n) {
+    if (s.bodies.group[n] == projectile) continue;
+    Vec3 fd;
+    for (int k = 0; k < 3; ++k) {
+      const double v = s.bodies.v[n][k];
+      fd[k] =
+          (s.bodies.blocked[n] >> k & 1u) ? 0.0 : -0.7 * ((v > 0) - (v < 0)) * std::abs(f[n][k]);
+    }
+    want[n] += fd;
+    power += fd.dot(s.bodies.v[n]);
+  }
+  damper.addForces(s, State{s.bodies.x.data(), s.bodies.v.data(), 0.0}, f.data());
+  for (std::size_t n = 0; n < f.size(); ++n)
+    for (int k = 0; k < 3; ++k) {
+      INFO("body " << n << " component " << k);
+      REQUIRE(std::bit_cast<std::uint64_t>(f[n][k]) == std::bit_cast<std::uint64_t>(want[n][k]));
+    }
+  damper.acceptEvaluation(1.0);
+  EnergyLedger l;
+  damper.reportEnergy(s, l);
+  CHECK(power < 0);
+  // The sum is over reduce blocks in a fixed tree: the same terms, another order.
+  CHECK(-l.dissipated.at("damping") == Approx(power).epsilon(1e-13));
 }
