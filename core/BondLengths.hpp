@@ -16,6 +16,10 @@ public:
   void push_back(double length);
   void reserve(std::size_t n) { index_.reserve(n); }
   std::size_t memoryBytes() const; // allocated
+  // Bond k's entry among the distinct lengths, of entries() (only while indexed()).
+  bool indexed() const { return plain_.empty(); }
+  std::uint16_t entry(std::size_t k) const { return index_[k]; }
+  std::size_t entries() const { return table_.size(); }
 
   // Checkpoint (core/StateIO.hpp).
   template <class W> friend void write(W& w, const BondLengths& l) {

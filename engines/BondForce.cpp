@@ -50,12 +50,46 @@ BondForce::BondForce(Params& p) {
                                     : BondReading::PairDistance;
 }
 
+void BondForce::addLatticeRun(const Bonds& b, std::size_t first, std::size_t end,
+                              const std::vector<std::uint32_t>& lawOf) {
+  if (first == end) return;
+  const std::size_t offset = lawTable_.size();
+  if (b.b0.indexed()) {
+    constexpr std::uint32_t kNone = ~0u;
+    lawTable_.resize(offset + b.b0.entries(), kNone);
+    bool oneLaw = true;
+    for (std::size_t k = first; k < end && oneLaw; ++k) {
+      std::uint32_t& l = lawTable_[offset + b.b0.entry(k)];
+      oneLaw = l == kNone || l == lawOf[k];
+      l = lawOf[k];
+    }
+    if (oneLaw) return runs_.push_back({first, false, true, offset});
+    lawTable_.resize(offset);
+  }
+  runs_.push_back({first, false, false, offset});
+  lawTable_.insert(lawTable_.end(), lawOf.begin() + static_cast<std::ptrdiff_t>(first),
+                   lawOf.begin() + static_cast<std::ptrdiff_t>(end));
+}
+
+const BondForce::LawRun& BondForce::runOf(std::size_t bond) const {
+  return *(std::upper_bound(runs_.begin(), runs_.end(), bond,
+                            [](std::size_t k, const LawRun& r) { return k < r.first; }) -
+           1);
+}
+
+template <class F> void BondForce::forEachLaw(F f) const {
+  for (std::size_t r = 0; r < runs_.size(); ++r) {
+    const std::size_t end = r + 1 < runs_.size() ? runs_[r + 1].first : bonds_->size();
+    for (std::size_t k = runs_[r].first; k < end; ++k) f(k, lawIn(runs_[r], k));
+  }
+}
+
 void BondForce::setup(Scene& s) {
   const Bonds& b = s.bonds;
   const Bodies& bd = s.bodies;
   std::map<std::tuple<double, double, double, double>, std::uint32_t> index;
   laws_.clear();
-  lawOf_.resize(b.size());
+  std::vector<std::uint32_t> lawOf(b.size()); // while the paths are set up; then runs_
   for (std::size_t k = 0; k < b.size(); ++k) {
     const double diameter = bd.r[b.i[k]] + bd.r[b.j[k]]; // A_B = (2R)^2 for equal spheres
     const double area = diameter * diameter;
@@ -68,7 +102,7 @@ void BondForce::setup(Scene& s) {
     const auto key = std::make_tuple(area, weaker.aSigma, weaker.delta, weaker.k0);
     auto [it, fresh] = index.emplace(key, static_cast<std::uint32_t>(laws_.size()));
     if (fresh) laws_.push_back(weaker);
-    lawOf_[k] = it->second;
+    lawOf[k] = it->second;
   }
   bonds_ = &b;
   // Lattice blocks go per site where their bonds are still as built; the rest stays general.
@@ -76,25 +110,34 @@ void BondForce::setup(Scene& s) {
   std::vector<std::uint8_t> onLattice(b.size(), 0);
   for (const BondLattice& block : b.lattices) {
     LatticeBonds lb;
-    if (!lb.setup(s, block, lawOf_, laws_)) continue;
+    if (!lb.setup(s, block, lawOf, laws_)) continue;
     std::fill(onLattice.begin() + static_cast<std::ptrdiff_t>(lb.firstBond()),
               onLattice.begin() + static_cast<std::ptrdiff_t>(lb.endBond()), 1);
     blocks_.push_back(std::move(lb));
   }
-  general_.clear(), gi_.clear(), gj_.clear(), gb0_.clear();
-  for (std::size_t k = 0; k < b.size(); ++k)
-    if (!onLattice[k]) {
-      general_.push_back(static_cast<std::uint32_t>(k));
-      gi_.push_back(b.i[k]), gj_.push_back(b.j[k]), gb0_.push_back(b.b0[k]);
-    }
+  general_.clear(), gi_.clear(), gj_.clear(), gb0_.clear(), gLaw_.clear();
+  runs_.clear(), lawTable_.clear();
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    if (onLattice[k]) continue;
+    if (k == 0 || onLattice[k - 1]) runs_.push_back({k, true, false, general_.size()});
+    general_.push_back(static_cast<std::uint32_t>(k));
+    gi_.push_back(b.i[k]), gj_.push_back(b.j[k]), gb0_.push_back(b.b0[k]);
+    gLaw_.push_back(lawOf[k]);
+  }
   general_.shrink_to_fit(), gi_.shrink_to_fit(), gj_.shrink_to_fit(), gb0_.shrink_to_fit();
+  gLaw_.shrink_to_fit();
+  for (const auto& lb : blocks_) addLatticeRun(b, lb.firstBond(), lb.endBond(), lawOf);
+  std::sort(runs_.begin(), runs_.end(),
+            [](const LawRun& a, const LawRun& c) { return a.first < c.first; });
+  runs_.shrink_to_fit(), lawTable_.shrink_to_fit();
   coef_.assign(general_.size(), 0.0);
   byBody_ = Csr{};
   if (!general_.empty()) byBody_.build(bd.size(), gi_, gj_);
   broken_ = b.countBroken();
   fractureEnergy_ = 0;
-  for (std::size_t k = 0; k < b.size(); ++k)
-    if (!b.intact[k]) fractureEnergy_ += law(k).ruptureEnergy();
+  forEachLaw([&](std::size_t k, const BondLaw& l) {
+    if (!b.intact[k]) fractureEnergy_ += l.ruptureEnergy();
+  });
 }
 
 std::size_t BondForce::latticeBonds() const {
@@ -104,10 +147,11 @@ std::size_t BondForce::latticeBonds() const {
 }
 
 std::size_t BondForce::memoryBytes() const {
-  std::size_t n = sizeof(BondLaw) * laws_.capacity() +
-                  4 * (lawOf_.capacity() + general_.capacity() + gi_.capacity() + gj_.capacity() +
-                       byBody_.start.capacity() + byBody_.entry.capacity()) +
-                  8 * (coef_.capacity() + gb0_.capacity());
+  std::size_t n =
+      sizeof(BondLaw) * laws_.capacity() + sizeof(LawRun) * runs_.capacity() +
+      4 * (lawTable_.capacity() + general_.capacity() + gi_.capacity() + gj_.capacity() +
+           gLaw_.capacity() + byBody_.start.capacity() + byBody_.entry.capacity()) +
+      8 * (coef_.capacity() + gb0_.capacity());
   for (const auto& lb : blocks_) n += lb.memoryBytes();
   return n;
 }
@@ -122,24 +166,25 @@ void BondForce::restoreState(StateReader& r) {
 }
 
 namespace {
-// coef[c] = intact F(u) / |d| for the general bonds k = general[c] of length b0[c] between bi[c]
-// and bj[c], c in [begin, end): the force on bi[c] is coef[c] (x_j - x_i), on bj[c] its opposite.
-// A free function over restrict pointers with int offsets into the flat positions, kept out of
-// line and cloned per vector width (core/VectorClones.hpp). g++ 12 does not vectorise it
+// coef[c] = intact F(u) / |d| for the general bonds k = general[c] of length b0[c] and law
+// laws[law[c]] between bi[c] and bj[c], c in [begin, end): the force on bi[c] is coef[c] (x_j -
+// x_i), on bj[c] its opposite. A free function over restrict pointers with int offsets into the
+// flat positions, kept out of line and cloned per vector width (core/VectorClones.hpp). g++ 12 does
+// not vectorise it
 // (-fopt-info-vec-missed: "no vectype" for the per-bond law and intact loads): the lattice path
 // is the fast one.
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
 bondCoefficients(std::size_t begin, std::size_t end, const std::uint32_t* __restrict general,
                  const double* __restrict x, const Index* __restrict bi, const Index* __restrict bj,
                  const double* __restrict b0, const std::uint8_t* __restrict intact,
-                 const std::uint32_t* __restrict lawOf, const BondLaw* __restrict laws,
+                 const std::uint32_t* __restrict law, const BondLaw* __restrict laws,
                  double* __restrict coef) {
   for (std::size_t c = begin; c < end; ++c) {
     const std::uint32_t k = general[c];
     const Index i = 3 * bi[c], j = 3 * bj[c];
     const double len = bondLength(x[j] - x[i], x[j + 1] - x[i + 1], x[j + 2] - x[i + 2]);
     // eq. 4.7: u = |xj - xi| - b0; a broken bond: 0 x F (branch-free, exact)
-    coef[c] = intact[k] * laws[lawOf[k]].force(len - b0[c]) / len;
+    coef[c] = intact[k] * laws[law[c]].force(len - b0[c]) / len;
   }
 }
 } // namespace
@@ -150,7 +195,7 @@ void BondForce::addForces(const Scene& s, const State& st, Vec3* f) {
   const double* x = st.x->data();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, general_.size(), 4096), [&](const auto& r) {
     bondCoefficients(r.begin(), r.end(), general_.data(), x, gi_.data(), gj_.data(), gb0_.data(),
-                     s.bonds.intact.data(), lawOf_.data(), laws_.data(), coef_.data());
+                     s.bonds.intact.data(), gLaw_.data(), laws_.data(), coef_.data());
   });
   gatherCentralForces(byBody_, gi_.data(), gj_.data(), coef_.data(), st.x, f, s.bodies.size());
 }
@@ -186,9 +231,10 @@ void BondForce::step(Scene& s) {
       ranges.size(),
       [&](std::size_t c) {
         if (blockOf[c]) return;
+        const LawRun& run = runOf(ranges[c].first);
         for (std::size_t k = ranges[c].first; k < ranges[c].second; ++k) {
           const Vec3 d = x[b.j[k]] - x[b.i[k]];
-          if (b.intact[k] && bondLength(d.x(), d.y(), d.z()) - b.b0[k] > law(k).delta)
+          if (b.intact[k] && bondLength(d.x(), d.y(), d.z()) - b.b0[k] > lawIn(run, k).delta)
             found[c].push_back(static_cast<std::uint32_t>(k));
         }
       },
@@ -198,7 +244,10 @@ void BondForce::step(Scene& s) {
   std::vector<std::uint32_t> all;
   for (const auto& list : found) all.insert(all.end(), list.begin(), list.end());
   broken_ += all.size();
-  for (const auto k : all) fractureEnergy_ += law(k).ruptureEnergy();
+  for (std::size_t c = 0; c < ranges.size(); ++c) { // a range lies in one law run
+    const LawRun& run = runOf(ranges[c].first);
+    for (const auto k : found[c]) fractureEnergy_ += lawIn(run, k).ruptureEnergy();
+  }
   const std::size_t first = s.ruptures.size();
   s.ruptures.resize(first + all.size());
   parallelFor(
@@ -216,20 +265,21 @@ void BondForce::step(Scene& s) {
 void BondForce::addStiffness(const Scene& s, std::vector<double>& rowSum) const {
   const Bonds& b = s.bonds;
   const auto& m = s.bodies.m;
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    if (!b.intact[k]) continue;
-    const double kk = law(k).k0, mi = m[b.i[k]], mj = m[b.j[k]], cross = kk / std::sqrt(mi * mj);
+  forEachLaw([&](std::size_t k, const BondLaw& l) {
+    if (!b.intact[k]) return;
+    const double kk = l.k0, mi = m[b.i[k]], mj = m[b.j[k]], cross = kk / std::sqrt(mi * mj);
     rowSum[b.i[k]] += kk / mi + cross;
     rowSum[b.j[k]] += kk / mj + cross;
-  }
+  });
 }
 
 void BondForce::reportEnergy(const Scene& s, EnergyLedger& l) const {
   const Bonds& b = s.bonds;
   const auto& x = s.bodies.x;
   double u = 0;
-  for (std::size_t k = 0; k < b.size(); ++k)
-    if (b.intact[k]) u += law(k).energy((x[b.j[k]] - x[b.i[k]]).norm() - b.b0[k]);
+  forEachLaw([&](std::size_t k, const BondLaw& l) {
+    if (b.intact[k]) u += l.energy((x[b.j[k]] - x[b.i[k]]).norm() - b.b0[k]);
+  });
   l.potential["bond"] += u;
   l.dissipated["fracture"] += fractureEnergy_;
 }

@@ -22,7 +22,7 @@ public:
   void addStiffness(const Scene& s, std::vector<double>& rowSum) const override;
   void reportEnergy(const Scene& s, EnergyLedger& l) const override;
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
-  const BondLaw& law(std::size_t bond) const { return laws_[lawOf_[bond]]; }
+  const BondLaw& law(std::size_t bond) const { return lawIn(runOf(bond), bond); }
   std::size_t broken() const { return broken_; }
   BondReading reading() const { return reading_; }
   std::size_t latticeBonds() const; // bonds evaluated per site (the rest: general path)
@@ -33,16 +33,36 @@ public:
   void restoreState(StateReader& r) override; // bond states are scene data
 
 private:
+  // The laws of the bonds [first, the next run's first): the general bonds' from gLaw_; a
+  // lattice block's by bond length where each of its lengths has one law (one material and
+  // radius: three entries), else per bond.
+  struct LawRun {
+    std::size_t first;
+    bool general;       // laws_[gLaw_[offset + bond - first]]
+    bool byLength;      // laws_[lawTable_[offset + b0 entry]], else [offset + bond - first]
+    std::size_t offset; // into gLaw_ or lawTable_
+  };
+  const LawRun& runOf(std::size_t bond) const;
+  const BondLaw& lawIn(const LawRun& run, std::size_t bond) const {
+    const std::uint32_t* table = run.general ? gLaw_.data() : lawTable_.data();
+    return laws_[table[run.offset + (run.byLength ? bonds_->b0.entry(bond) : bond - run.first)]];
+  }
+  void addLatticeRun(const Bonds& b, std::size_t first, std::size_t end,
+                     const std::vector<std::uint32_t>& lawOf);
+  template <class F> void forEachLaw(F f) const; // f(bond, its law), ascending
+
   BondReading reading_;
-  std::vector<BondLaw> laws_;          // distinct laws
-  std::vector<std::uint32_t> lawOf_;   // per bond
-  std::vector<LatticeBonds> blocks_;   // lattice blocks evaluated per site
-  std::vector<std::uint32_t> general_; // the other bonds
-  std::vector<Index> gi_, gj_;         // and their ends
-  std::vector<double> gb0_;            // and their lengths
-  std::vector<double> coef_;           // F / |d| of each general bond at the last evaluation
-  Csr byBody_;                         // over general_ positions
-  const Bonds* bonds_ = nullptr;       // the scene's, for restoreState
+  std::vector<BondLaw> laws_;           // distinct laws
+  std::vector<LawRun> runs_;            // ascending first, from bond 0
+  std::vector<std::uint32_t> lawTable_; // the lattice blocks' law indices
+  std::vector<LatticeBonds> blocks_;    // lattice blocks evaluated per site
+  std::vector<std::uint32_t> general_;  // the other bonds
+  std::vector<Index> gi_, gj_;          // and their ends
+  std::vector<double> gb0_;             // and their lengths
+  std::vector<std::uint32_t> gLaw_;     // and their laws
+  std::vector<double> coef_;            // F / |d| of each general bond at the last evaluation
+  Csr byBody_;                          // over general_ positions
+  const Bonds* bonds_ = nullptr;        // the scene's: restoreState, laws by length
   std::size_t broken_ = 0;
   double fractureEnergy_ = 0;
 };
