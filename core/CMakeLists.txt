@@ -2,7 +2,7 @@
 # configuration. It knows no engine by name and links on its own (tests/test_registration.cpp).
 add_library(spall_core OBJECT
   AtomicFile.cpp BodyGroups.cpp Bodies.cpp BondLengths.cpp Bonds.cpp Config.cpp Csr.cpp CsvSeries.cpp Json.cpp MemoryBudget.cpp
-  Microstructure.cpp Parallel.cpp ParticleCsv.cpp PeriodicRecorder.cpp Placement.cpp Projectile.cpp
+  CentralForces.cpp Microstructure.cpp Parallel.cpp ParticleCsv.cpp PeriodicRecorder.cpp Placement.cpp Projectile.cpp
   Registry.cpp Rng.cpp RunDirectory.cpp Runner.cpp Scene.cpp SceneFile.cpp Checkpoint.cpp
   SpatialHash.cpp Stability.cpp StateIO.cpp ${SPALL_GIT_HASH_SOURCE})
 add_dependencies(spall_core spall_git_hash)

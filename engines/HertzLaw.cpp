@@ -89,16 +89,16 @@ hertzCoefficients(std::size_t begin, std::size_t end, const double* __restrict x
 void HertzLaw::addForces(const Scene& s, const State& st, Vec3* f) {
   const auto& c = s.contacts;
   coef_.resize(c.size());
+  indexContacts(s);
   if (plastic_.enabled())
     plastic_.coefficients(s, st.x->data(), coef_.data());
   else
     fillHertzCoefficients(s, st);
-  gather(s, st, f);
+  gather_.add(c.byBody, c.i.data(), c.j.data(), coef_.data(), st.x, f, s.bodies.size());
 }
 
 void HertzLaw::fillHertzCoefficients(const Scene& s, const State& st) {
   const auto& c = s.contacts;
-  if (lawsOfRebuild_ != c.rebuilds || lawOf_.size() != c.size()) indexPairLaws(s);
   const double* x = st.x->data();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, c.size(), 4096), [&](const auto& r) {
     hertzCoefficients(r.begin(), r.end(), x, c.i.data(), c.j.data(), lawOf_.data(), laws_.data(),
@@ -106,9 +106,11 @@ void HertzLaw::fillHertzCoefficients(const Scene& s, const State& st) {
   });
 }
 
-void HertzLaw::indexPairLaws(const Scene& s) {
+void HertzLaw::indexContacts(const Scene& s) {
   const auto& c = s.contacts;
+  if (lawsOfRebuild_ == c.rebuilds && lawOf_.size() == c.size()) return;
   const Bodies& b = s.bodies;
+  gather_.build(c.byBody);
   laws_.clear();
   lawOf_.resize(c.size());
   lawsOfRebuild_ = c.rebuilds;
@@ -141,12 +143,8 @@ void HertzLaw::indexPairLaws(const Scene& s) {
 }
 
 std::size_t HertzLaw::memoryBytes() const {
-  return sizeof(PairLaw) * laws_.capacity() + 4 * lawOf_.capacity() + 8 * coef_.capacity();
-}
-
-void HertzLaw::gather(const Scene& s, const State& st, Vec3* f) const {
-  const auto& c = s.contacts;
-  gatherCentralForces(c.byBody, c.i.data(), c.j.data(), coef_.data(), st.x, f, s.bodies.size());
+  return sizeof(PairLaw) * laws_.capacity() + 4 * lawOf_.capacity() + 8 * coef_.capacity() +
+         gather_.memoryBytes();
 }
 
 // Once per step, and only when an engine reads them: the pair forces at the committed state,
@@ -158,6 +156,7 @@ void HertzLaw::fillCommitted(Scene& s) {
   const auto& c = s.contacts;
   const Vec3* x = s.bodies.x.data();
   coef_.resize(c.size());
+  indexContacts(s);
   fillHertzCoefficients(s, State{x, s.bodies.v.data(), s.time});
   parallelFor(
       c.size(), [&](std::size_t p) { out[p] += coef_[p] * (x[c.j[p]] - x[c.i[p]]); }, 4096);

@@ -7,6 +7,7 @@
 // yield pressure and keeps the per-pair history it needs.
 // Once per step, at the committed state, its validity monitor (engines/HertzValidity.hpp) tracks
 // the largest overlap / R* per contact class; a run past 0.1 ends with a warning on stderr.
+#include "core/CentralForces.hpp"
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
 #include "core/StateIO.hpp"
@@ -54,9 +55,9 @@ private:
   PairLaw pairLaw(const Scene& s, std::size_t pair) const;
   double eStar(const Scene& s, std::size_t pair) const;
   void fillCommitted(Scene& s);
-  void indexPairLaws(const Scene& s); // laws_ and lawOf_ for the current contact list
+  // laws_, lawOf_ and gather_ for the current contact list (if it changed since the last call).
+  void indexContacts(const Scene& s);
   void fillHertzCoefficients(const Scene& s, const State& st); // eq. 4.6 into coef_
-  void gather(const Scene& s, const State& st, Vec3* f) const; // coef_ into forces per body
   double stiffnessOverlap_; // overlap / R* assumed for the time-step estimate
   std::size_t nMat_ = 0;
   std::vector<double> eStarTable_;
@@ -66,7 +67,8 @@ private:
   std::vector<PairLaw> laws_;
   std::vector<std::uint32_t> lawOf_;
   std::vector<double> coef_;        // force / distance of each pair at the last evaluation
-  std::int64_t lawsOfRebuild_ = -1; // Contacts::rebuilds when laws_ and lawOf_ were filled
+  CentralGather gather_;            // coef_ into forces per body
+  std::int64_t lawsOfRebuild_ = -1; // Contacts::rebuilds when laws_, lawOf_, gather_ were filled
   HertzValidity validity_;
   ElasticPlasticContact plastic_;
 };

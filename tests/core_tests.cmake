@@ -4,6 +4,7 @@ add_executable(test_core
   ${CMAKE_CURRENT_LIST_DIR}/test_bond_law.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_bond_force_laws.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_bond_lengths.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_central_forces.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_collider.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_config.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_damper.cpp
