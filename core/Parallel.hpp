@@ -14,6 +14,12 @@ template <class F> void parallelFor(std::size_t n, F&& f, std::size_t grain = 10
   });
 }
 
+// f(begin, end) over ranges covering [0, n), for loops kept in vectorised free functions.
+template <class F> void parallelRanges(std::size_t n, F&& f, std::size_t grain = 1024) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                    [&](const auto& r) { f(r.begin(), r.end()); });
+}
+
 // Limits TBB to n worker threads while the returned object lives (n <= 0: no limit).
 class ThreadLimit {
 public:

@@ -3,9 +3,16 @@
 // (criticalTimeStep, core/Stability.hpp; docs/model.md §6).
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
+#include "core/VectorClones.hpp"
 #include <optional>
 
 namespace spall {
+
+// Component k of a body's acceleration, 0 where blocked: a blocked component keeps its velocity.
+// A blend, not a branch, so that the integrators' loops vectorise (core/VectorClones.hpp).
+inline double acceleration(double f, double m, std::uint8_t blocked, unsigned k) {
+  return blend((blocked >> k) & 1u, 0.0, f / m);
+}
 
 class Integrator : public Engine {
 public:
@@ -16,15 +23,6 @@ public:
   double criticalStep() const { return dtCrit_; }
   // The time step given in the configuration (nullopt for dt = auto); known before setup.
   std::optional<double> givenStep() const { return dtGiven_; }
-
-protected:
-  // Acceleration with blocked components zeroed: a blocked component keeps its velocity.
-  static Vec3 acceleration(const Vec3& f, double m, std::uint8_t blocked) {
-    Vec3 a = f / m;
-    for (int k = 0; k < 3; ++k)
-      if (blocked & (1u << k)) a[k] = 0;
-    return a;
-  }
 
 private:
   std::optional<double> dtGiven_;

@@ -2,9 +2,45 @@
 #include "core/Parallel.hpp"
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
-#include <type_traits>
+#include "core/VectorClones.hpp"
 
 namespace spall {
+
+namespace {
+// The loop after stage K's evaluation over the bodies [0, n) (arrays of 3 n doubles, x y z per
+// body), a = f / m the stage's acceleration, (xt, vt) the stage state, (dx, dv) the weighted sums:
+// stages 0-2 set the next stage's state (x, v) + next (v_K, a); stage 1 starts the sums with
+// stage 0's slopes (v, a0 from f0, the step's output force, unchanged since; exact as the former
+// sums that started at (v, a0)), stage 2 adds to them, both with weight 2; stage 3 commits (x, v)
+// += h/6 (sums + (vt, a)). The operations of the former per-body Eigen loop, in its order; stage
+// 0 writes no sums (6 of its 16 arrays' traffic). A free function over restrict pointers, so that
+// g++ vectorises it (core/VectorClones.hpp).
+template <int K>
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void
+stageLoop(std::size_t n, double next, double h6, const double* __restrict f0,
+          const double* __restrict f, const double* __restrict m,
+          const std::uint8_t* __restrict blocked, double* __restrict x, double* __restrict v,
+          double* __restrict dx, double* __restrict dv, double* __restrict xt,
+          double* __restrict vt) {
+  for (std::size_t i = 0; i < n; ++i)
+#pragma GCC unroll 3
+    for (unsigned k = 0; k < 3; ++k) {
+      const std::size_t j = 3 * i + k;
+      const double a = acceleration(f[j], m[i], blocked[i], k), vk = K == 0 ? v[j] : vt[j];
+      if constexpr (K == 3) {
+        x[j] += h6 * (dx[j] + vk);
+        v[j] += h6 * (dv[j] + a);
+      } else {
+        if constexpr (K == 1)
+          dx[j] = v[j] + 2 * vk, dv[j] = acceleration(f0[j], m[i], blocked[i], k) + 2 * a;
+        else if constexpr (K == 2)
+          dx[j] += 2 * vk, dv[j] += 2 * a;
+        xt[j] = x[j] + next * vk;
+        vt[j] = v[j] + next * a;
+      }
+    }
+}
+} // namespace
 
 void Rk4Integrator::step(Scene& s) {
   Bodies& b = s.bodies;
@@ -12,32 +48,22 @@ void Rk4Integrator::step(Scene& s) {
   const double h = s.dt, t = s.time, h6 = h / 6;
   xt_.resize(n), vt_.resize(n), dx_.resize(n), dv_.resize(n), f_.resize(n);
   // Stage k: evaluate at (x_k, v_k, t + c_k h); weight w_k into the sums; next stage at c_{k+1}.
-  // Stage 1 is the committed state itself and its force is the step's output force (b.f), so
-  // nothing is copied; its sums start from its slopes (exact: 0 + 1 y = y); stage 4 commits
-  // without storing its sums. The stage is a template argument: no per-body branch on it.
+  // Stage 0 is the committed state itself and its force is the step's output force (b.f), so
+  // nothing is copied. The stage is a template argument: no per-body branch on it.
   constexpr double c[4] = {0, 0.5, 0.5, 1}, w[4] = {1, 2, 2, 1};
   auto stage = [&](auto stageIndex) {
     constexpr int k = decltype(stageIndex)::value;
-    const Vec3* v = k ? vt_.data() : b.v.data();
     std::vector<Vec3>& f = k ? f_ : b.f;
-    s.evaluateForces(State{k ? xt_.data() : b.x.data(), v, t + c[k] * h}, f);
+    s.evaluateForces(State{k ? xt_.data() : b.x.data(), k ? vt_.data() : b.v.data(), t + c[k] * h},
+                     f);
     s.acceptEvaluation(w[k] * h / 6);
     const double next = k < 3 ? c[k + 1] * h : 0.0;
-    parallelFor(
+    auto at = [](std::vector<Vec3>& a, std::size_t i) { return a[i].data(); };
+    parallelRanges(
         n,
-        [&](std::size_t i) {
-          const Vec3 a = acceleration(f[i], b.m[i], b.blocked[i]), vk = v[i];
-          if constexpr (k == 3) { // commit
-            b.x[i] += h6 * (dx_[i] + w[k] * vk);
-            b.v[i] += h6 * (dv_[i] + w[k] * a);
-          } else {
-            if constexpr (k == 0)
-              dx_[i] = vk, dv_[i] = a;
-            else
-              dx_[i] += w[k] * vk, dv_[i] += w[k] * a;
-            xt_[i] = b.x[i] + next * vk; // uses this stage's velocity before it is replaced
-            vt_[i] = b.v[i] + next * a;
-          }
+        [&](std::size_t i, std::size_t end) {
+          stageLoop<k>(end - i, next, h6, at(b.f, i), at(f, i), &b.m[i], &b.blocked[i], at(b.x, i),
+                       at(b.v, i), at(dx_, i), at(dv_, i), at(xt_, i), at(vt_, i));
         },
         2048);
   };
