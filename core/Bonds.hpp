@@ -33,18 +33,24 @@ struct Bonds {
   std::size_t countBroken() const;
 };
 
-// A committed bond rupture (step, time, pair, midpoint, cause; docs/model.md §3).
+// Why a bond broke: ruptures.csv and checkpoints hold its name (ruptureCauseName).
+enum class RuptureCause : std::uint8_t { Tension };
+const char* ruptureCauseName(RuptureCause c);
+bool ruptureCauseValid(std::uint8_t c);
+
+// A committed bond rupture (step, time, bond, midpoint, cause; docs/model.md §3); the two bodies
+// follow from the bond. 48 B: a step may commit a third of a block's bonds.
 struct RuptureEvent {
   RuptureEvent() {} // uninitialised: BondForce sizes the log for a step's events, then fills it
-  RuptureEvent(std::int64_t step, double time, std::size_t bond, BodyId a, BodyId b,
-               const Vec3& midpoint, const char* cause)
-      : step(step), time(time), bond(bond), a(a), b(b), midpoint(midpoint), cause(cause) {}
+  RuptureEvent(std::int64_t step, double time, std::uint32_t bond, const Vec3& midpoint,
+               RuptureCause cause)
+      : step(step), time(time), midpoint(midpoint), bond(bond), cause(cause) {}
   std::int64_t step;
   double time;
-  std::size_t bond;
-  BodyId a, b;
   Vec3 midpoint;
-  const char* cause;
+  std::uint32_t bond;
+  RuptureCause cause;
 };
+static_assert(sizeof(RuptureEvent) == 48);
 
 } // namespace spall

@@ -5,7 +5,6 @@
 #include "core/StateIO.hpp"
 #include <boost/crc.hpp>
 #include <fstream>
-#include <set>
 #include <spall/Version.hpp>
 #include <sstream>
 
@@ -21,24 +20,17 @@ std::uint32_t crc32(const std::string& bytes) {
   return c.checksum();
 }
 
-// Rupture causes are string literals in the engines; restored ones point into this set.
-const char* internCause(const std::string& c) {
-  static std::set<std::string> causes;
-  return causes.insert(c).first->c_str();
-}
-
 } // namespace
 
 // In namespace spall (not the anonymous one), so the vector template finds them by ADL.
 void write(StateWriter& w, const RuptureEvent& e) {
-  w.put(e.step, e.time, static_cast<std::uint64_t>(e.bond), e.a, e.b, e.midpoint,
-        std::string(e.cause));
+  w.put(e.step, e.time, e.bond, e.midpoint, static_cast<std::uint8_t>(e.cause));
 }
 void read(StateReader& r, RuptureEvent& e) {
-  std::uint64_t bond = 0;
-  std::string cause;
-  r.get(e.step, e.time, bond, e.a, e.b, e.midpoint, cause);
-  e.bond = bond, e.cause = internCause(cause);
+  std::uint8_t cause = 0;
+  r.get(e.step, e.time, e.bond, e.midpoint, cause);
+  if (!ruptureCauseValid(cause)) r.fail("bad rupture cause " + std::to_string(cause));
+  e.cause = static_cast<RuptureCause>(cause);
 }
 
 namespace {

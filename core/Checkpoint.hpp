@@ -14,7 +14,7 @@ namespace spall {
 class Scene;
 
 // 2: no break steps; 3: body groups; 4: b0 table; 5: the energy guard's state
-inline constexpr std::uint32_t kCheckpointFormat = 5;
+inline constexpr std::uint32_t kCheckpointFormat = 6;
 
 struct Checkpoint {
   std::string path;

@@ -200,6 +200,22 @@ void BondForce::addForces(const Scene& s, const State& st, Vec3* f) {
   gatherCentralForces(byBody_, gi_.data(), gj_.data(), coef_.data(), st.x, f, s.bodies.size());
 }
 
+namespace {
+// Commits the ruptures of the bonds k = bonds[e], e in [begin, end) (between bi[k] and bj[k]): the
+// bond's flag cleared, event[e] logged with the midpoint at positions x. Over restrict pointers:
+// as a lambda over the scene's vectors it reloaded them after every store.
+void commitRuptures(std::size_t begin, std::size_t end, const std::uint32_t* __restrict bonds,
+                    const Index* __restrict bi, const Index* __restrict bj,
+                    const Vec3* __restrict x, std::uint8_t* __restrict intact,
+                    RuptureEvent* __restrict event, std::int64_t step, double time) {
+  for (std::size_t e = begin; e < end; ++e) {
+    const std::uint32_t k = bonds[e];
+    intact[k] = 0;
+    event[e] = RuptureEvent(step, time, k, 0.5 * (x[bi[k]] + x[bj[k]]), RuptureCause::Tension);
+  }
+}
+} // namespace
+
 void BondForce::step(Scene& s) {
   Bonds& b = s.bonds;
   const auto& x = s.bodies.x;
@@ -242,24 +258,32 @@ void BondForce::step(Scene& s) {
   // Committed in range order: the fracture energy summed serially (its rounding), the events
   // written in parallel, each at its place in the log (RuptureEvent() leaves them uninitialised).
   std::vector<std::uint32_t> all;
-  for (const auto& list : found) all.insert(all.end(), list.begin(), list.end());
+  for (auto& list : found)
+    if (all.empty())
+      all.swap(list); // usually the only list with ruptures: no copy
+    else
+      all.insert(all.end(), list.begin(), list.end());
   broken_ += all.size();
-  for (std::size_t c = 0; c < ranges.size(); ++c) { // a range lies in one law run
-    const LawRun& run = runOf(ranges[c].first);
-    for (const auto k : found[c]) fractureEnergy_ += lawIn(run, k).ruptureEnergy();
-  }
+  fractureEnergy_ = addRuptureEnergies(fractureEnergy_, all, ranges);
   const std::size_t first = s.ruptures.size();
   s.ruptures.resize(first + all.size());
-  parallelFor(
-      all.size(),
-      [&](std::size_t e) {
-        const std::uint32_t k = all[e];
-        b.intact[k] = 0;
-        const Index bi = b.i[k], bj = b.j[k];
-        s.ruptures[first + e] = RuptureEvent(s.stepIndex, s.time, k, s.bodies.id[bi],
-                                             s.bodies.id[bj], 0.5 * (x[bi] + x[bj]), "tension");
-      },
-      4096);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, all.size(), 4096), [&](const auto& r) {
+    commitRuptures(r.begin(), r.end(), all.data(), b.i.data(), b.j.data(), x.data(),
+                   b.intact.data(), s.ruptures.data() + first, s.stepIndex, s.time);
+  });
+}
+
+double BondForce::addRuptureEnergies(
+    double sum, const std::vector<std::uint32_t>& bonds,
+    const std::vector<std::pair<std::size_t, std::size_t>>& ranges) const {
+  std::vector<double> energy; // per law
+  for (const BondLaw& l : laws_) energy.push_back(l.ruptureEnergy());
+  std::size_t e = 0;
+  for (const auto& [first, end] : ranges) { // a range lies in one law run
+    const LawRun& run = runOf(first);
+    for (; e < bonds.size() && bonds[e] < end; ++e) sum += energy[lawIndexIn(run, bonds[e])];
+  }
+  return sum;
 }
 
 void BondForce::addStiffness(const Scene& s, std::vector<double>& rowSum) const {

@@ -43,10 +43,16 @@ private:
     std::size_t offset; // into gLaw_ or lawTable_
   };
   const LawRun& runOf(std::size_t bond) const;
-  const BondLaw& lawIn(const LawRun& run, std::size_t bond) const {
+  std::uint32_t lawIndexIn(const LawRun& run, std::size_t bond) const {
     const std::uint32_t* table = run.general ? gLaw_.data() : lawTable_.data();
-    return laws_[table[run.offset + (run.byLength ? bonds_->b0.entry(bond) : bond - run.first)]];
+    return table[run.offset + (run.byLength ? bonds_->b0.entry(bond) : bond - run.first)];
   }
+  const BondLaw& lawIn(const LawRun& run, std::size_t bond) const {
+    return laws_[lawIndexIn(run, bond)];
+  }
+  // sum + the rupture energies of the bonds (ascending, from the given ranges), in their order.
+  double addRuptureEnergies(double sum, const std::vector<std::uint32_t>& bonds,
+                            const std::vector<std::pair<std::size_t, std::size_t>>& ranges) const;
   void addLatticeRun(const Bonds& b, std::size_t first, std::size_t end,
                      const std::vector<std::uint32_t>& lawOf);
   template <class F> void forEachLaw(F f) const; // f(bond, its law), ascending

@@ -14,12 +14,15 @@ void RuptureLog::setup(Scene& s) {
 
 void RuptureLog::step(Scene& s) {
   char buf[160];
+  const auto& id = s.bodies.id;
   for (; written_ < s.ruptures.size(); ++written_) {
     const RuptureEvent& e = s.ruptures[written_];
-    std::snprintf(buf, sizeof buf, "%lld,%.17g,%zu,%lld,%lld,%.17g,%.17g,%.17g,",
-                  static_cast<long long>(e.step), e.time, e.bond, static_cast<long long>(e.a),
-                  static_cast<long long>(e.b), e.midpoint.x(), e.midpoint.y(), e.midpoint.z());
-    file_->stream() << buf << e.cause << '\n';
+    std::snprintf(buf, sizeof buf, "%lld,%.17g,%u,%lld,%lld,%.17g,%.17g,%.17g,",
+                  static_cast<long long>(e.step), e.time, e.bond,
+                  static_cast<long long>(id[s.bonds.i[e.bond]]),
+                  static_cast<long long>(id[s.bonds.j[e.bond]]), e.midpoint.x(), e.midpoint.y(),
+                  e.midpoint.z());
+    file_->stream() << buf << ruptureCauseName(e.cause) << '\n';
   }
 }
 

@@ -165,7 +165,7 @@ R "body group declared twice" "groups.tools: body group 'indenter' is declared t
 # Checkpoints of another format, or damaged: refused before anything is written.
 cp -r out oldformat && printf '\002' | dd of=oldformat/checkpoint.bin bs=1 seek=8 conv=notrunc status=none
 cp -r out truncated && head -c 200 out/checkpoint.bin > truncated/checkpoint.bin
-try "spall-run: --resume a checkpoint of format 2" "has format version 2; this build reads version 5" "$run" --resume oldformat --no-progress
+try "spall-run: --resume a checkpoint of format 2" "has format version 2; this build reads version 6" "$run" --resume oldformat --no-progress
 try "spall-run: --resume a truncated checkpoint" "is truncated or corrupt" "$run" --resume truncated --no-progress
 # Scene executables.
 I "negative speed" "impact.speed" --set impact.speed=-1
