@@ -67,22 +67,36 @@ inline double hertzCoefficient(double dist, double reach, double law) {
 } // namespace
 
 namespace {
-// coef[p] = -4/3 E* sqrt(R*) d^(3/2) / |x_j - x_i| for the pairs [begin, end): the force on i is
-// coef[p] (x_j - x_i), on j its opposite. A free function over restrict pointers, like the bond
-// pass, so that g++ vectorises it (out of line: inlined, the restricts are lost), at the CPU's
-// width (core/VectorClones.hpp).
+// coef[p] = -4/3 E* sqrt(R*) d^(3/2) / |x_j - x_i| for the pairs [begin, end), lawOf(p) the law of
+// pair p: the force on i is coef[p] (x_j - x_i), on j its opposite.
+template <class LawOf>
+[[gnu::always_inline]] inline void hertzLoop(std::size_t begin, std::size_t end,
+                                             const double* __restrict x, const Index* __restrict ci,
+                                             const Index* __restrict cj, LawOf lawOf,
+                                             double* __restrict coef) {
+  for (std::size_t p = begin; p < end; ++p) {
+    const Index i = 3 * ci[p], j = 3 * cj[p];
+    const double dx = x[j] - x[i], dy = x[j + 1] - x[i + 1], dz = x[j + 2] - x[i + 2];
+    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const HertzLaw::PairLaw l = lawOf(p);
+    coef[p] = hertzCoefficient(dist, l.reach, l.coef);
+  }
+}
+
+// hertzLoop over the laws by pair, or (lawOf null) the one law laws[0]. A free function over
+// restrict pointers, like the bond pass, so that g++ vectorises it (out of line: inlined, the
+// restricts are lost), at the CPU's width (core/VectorClones.hpp).
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
 hertzCoefficients(std::size_t begin, std::size_t end, const double* __restrict x,
                   const Index* __restrict ci, const Index* __restrict cj,
                   const std::uint32_t* __restrict lawOf, const HertzLaw::PairLaw* __restrict laws,
                   double* __restrict coef) {
-  for (std::size_t p = begin; p < end; ++p) {
-    const Index i = 3 * ci[p], j = 3 * cj[p];
-    const double dx = x[j] - x[i], dy = x[j + 1] - x[i + 1], dz = x[j + 2] - x[i + 2];
-    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const HertzLaw::PairLaw l = laws[lawOf[p]];
-    coef[p] = hertzCoefficient(dist, l.reach, l.coef);
-  }
+  if (lawOf)
+    hertzLoop(
+        begin, end, x, ci, cj, [&](std::size_t p) { return laws[lawOf[p]]; }, coef);
+  else
+    hertzLoop(
+        begin, end, x, ci, cj, [l = laws[0]](std::size_t) { return l; }, coef);
 }
 } // namespace
 
@@ -101,19 +115,19 @@ void HertzLaw::fillHertzCoefficients(const Scene& s, const State& st) {
   const auto& c = s.contacts;
   const double* x = st.x->data();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, c.size(), 4096), [&](const auto& r) {
-    hertzCoefficients(r.begin(), r.end(), x, c.i.data(), c.j.data(), lawOf_.data(), laws_.data(),
-                      coef_.data());
+    hertzCoefficients(r.begin(), r.end(), x, c.i.data(), c.j.data(),
+                      lawOf_.empty() ? nullptr : lawOf_.data(), laws_.data(), coef_.data());
   });
 }
 
 void HertzLaw::indexContacts(const Scene& s) {
   const auto& c = s.contacts;
-  if (lawsOfRebuild_ == c.rebuilds && lawOf_.size() == c.size()) return;
+  if (indexed_ == std::pair{c.rebuilds, c.size()}) return;
   const Bodies& b = s.bodies;
   gather_.build(c.byBody);
   laws_.clear();
-  lawOf_.resize(c.size());
-  lawsOfRebuild_ = c.rebuilds;
+  lawOf_.clear(), lawOf_.shrink_to_fit(); // allocated once a second law shows up
+  indexed_ = {c.rebuilds, c.size()};
   // A pair's law is set by its radii and materials: most pairs share the previous pair's.
   using Key = std::tuple<double, double, std::int32_t, std::int32_t>;
   std::map<Key, std::uint32_t> index;
@@ -127,8 +141,9 @@ void HertzLaw::indexContacts(const Scene& s) {
       auto [it, fresh] = index.emplace(key, static_cast<std::uint32_t>(laws_.size()));
       if (fresh) laws_.push_back(pairLaw(s, p));
       last = key, lastLaw = it->second;
+      if (lastLaw > 0 && lawOf_.empty()) lawOf_.assign(c.size(), 0); // the pairs so far: law 0
     }
-    lawOf_[p] = lastLaw;
+    if (!lawOf_.empty()) lawOf_[p] = lastLaw;
   }
   if (laws_.size() <= most) return;
   // Polydisperse packings: one law per pair, found in parallel, instead of a long serial search.

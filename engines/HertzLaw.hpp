@@ -13,6 +13,7 @@
 #include "core/StateIO.hpp"
 #include "engines/ElasticPlasticContact.hpp"
 #include "engines/HertzValidity.hpp"
+#include <utility>
 #include <vector>
 
 namespace spall {
@@ -42,7 +43,7 @@ public:
   void saveState(StateWriter& w) const override { w.put(validity_, plastic_); }
   void restoreState(StateReader& r) override {
     r.get(validity_, plastic_);
-    lawsOfRebuild_ = -1;
+    indexed_ = {-1, 0};
   }
 
   struct PairLaw { // eq. 4.6 of a candidate pair
@@ -61,14 +62,15 @@ private:
   double stiffnessOverlap_; // overlap / R* assumed for the time-step estimate
   std::size_t nMat_ = 0;
   std::vector<double> eStarTable_;
-  // The distinct laws of the candidate pairs and each pair's, for the collider rebuild below: a
-  // lattice has one or two (and one per tool), so 4 B per pair instead of two doubles
-  // (polydisperse packings: one law per pair).
+  // The distinct laws of the candidate pairs and each pair's (none if there is one law), for the
+  // contact list indexed_: a lattice has one or two (and one per tool), so 4 B per pair instead of
+  // two doubles (polydisperse packings: one law per pair).
   std::vector<PairLaw> laws_;
   std::vector<std::uint32_t> lawOf_;
-  std::vector<double> coef_;        // force / distance of each pair at the last evaluation
-  CentralGather gather_;            // coef_ into forces per body
-  std::int64_t lawsOfRebuild_ = -1; // Contacts::rebuilds when laws_, lawOf_, gather_ were filled
+  std::vector<double> coef_; // force / distance of each pair at the last evaluation
+  CentralGather gather_;     // coef_ into forces per body
+  // Contacts::rebuilds and size when laws_, lawOf_ and gather_ were filled.
+  std::pair<std::int64_t, std::size_t> indexed_{-1, 0};
   HertzValidity validity_;
   ElasticPlasticContact plastic_;
 };
