@@ -3,7 +3,6 @@
 #include "core/Scene.hpp"
 #include "core/VectorClones.hpp"
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -129,6 +128,14 @@ markPastDelta(int n, const double* __restrict x, const double* __restrict y,
     const double bit = static_cast<double>((bits[i] >> d) & 1u);
     past[i] |= static_cast<std::uint16_t>((bit * (len - b0) > bit * delta) << d);
   }
+}
+// The number of bits set in a 13-bit mask, inline: std::popcount is a libgcc call without -mpopcnt
+// (1.3 % of the breaking RK4 step).
+inline std::uint32_t bitCount(std::uint32_t v) {
+  v = v - ((v >> 1) & 0x5555u);
+  v = (v & 0x3333u) + ((v >> 2) & 0x3333u);
+  v = (v + (v >> 4)) & 0x0f0fu;
+  return (v + (v >> 8)) & 0x1fu;
 }
 } // namespace
 
@@ -273,8 +280,7 @@ void LatticeBonds::breakPastDelta(std::vector<std::uint32_t>& broken) {
           intact_[p] &= static_cast<std::uint16_t>(~m);
           const std::uint32_t k = static_cast<std::uint32_t>(firstBond_ + bondStart_[q]);
           for (; m; m &= m - 1) // bond of direction d: the built ones before it come first
-            found[iz].push_back(
-                k + static_cast<std::uint32_t>(std::popcount(built_[p] & ((m & -m) - 1u))));
+            found[iz].push_back(k + bitCount(built_[p] & ((m & -m) - 1u)));
         }
       },
       1);
