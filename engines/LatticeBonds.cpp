@@ -293,8 +293,9 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
   const double *xs = xs_.data(), *ys = ys_.data(), *zs = zs_.data();
   const std::uint16_t* bits = intact_.data();
   const std::ptrdiff_t plane = plane_, row = row_;
-  // Slabs of planes: each computes the coefficients of its planes and of the one below (every
-  // bond once, the lower plane's twice), two planes at a time, then sums its sites' bonds.
+  // Slabs of planes: each computes the coefficients of its planes and those of the plane below
+  // that reach up into the slab (every bond once, those twice), two planes at a time, then sums
+  // its sites' bonds.
   // Coefficients do not depend on the split, so neither do the forces: slabs follow the threads.
   // Per plane only the sites from row 0 to row ny - 1 are computed: the halo rows before and after
   // them, and the halo plane below the block, hold only bonds without a body, F / |d| = 0 (the
@@ -317,7 +318,9 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
         for (std::ptrdiff_t Z = z0; Z <= z1; ++Z) { // padded plane Z holds iz = Z - 1
           const std::ptrdiff_t s0 = Z * plane + firstSite;
           for (int d = 0; d < kForward; ++d)
-            if (Z == 0)
+            if (Z == z0 && !dz_[d])
+              continue; // the plane above reads only the bonds that reach it
+            else if (Z == 0)
               std::fill_n(coefOf(Z, d) + firstSite, planeSites, 0.0);
             else
               bondCoefficients(static_cast<int>(planeSites), xs + s0, ys + s0, zs + s0, offset_[d],
