@@ -22,19 +22,20 @@ inline double bondLength(double dx, double dy, double dz) {
 }
 
 // sin(x) for x in [0, pi], inlined and vectorisable: libm's sin was 40 % of the bond loop. Folds
-// to y = min(x, pi - x) in [0, pi/2] and sums the odd Taylor series to y^21, whose first omitted
-// term is below 3e-16 there (tests/test_bond_law.cpp compares with std::sin).
+// to y = min(x, pi - x) in [0, pi/2] and sums y + y^3 Q(y^2), Q the degree-6 polynomial of least
+// largest relative error on [0, pi/2] (Remez exchange at 60 digits: 1.5e-16, 0.7 ulp); with
+// rounding at most 3 ulp from the exact sine on [0, pi/2], as the degree-21 Taylor series it
+// replaced (7 terms instead of 11; tests/test_bond_law.cpp compares with std::sin).
 inline double sinZeroToPi(double x) {
-  const double y = std::min(x, 3.141592653589793 - x), y2 = y * y;
-  // c_k = (-1)^k / (2k+1)!, summed by Estrin's scheme in z = y^2 (short dependency chains).
-  constexpr double c0 = 1.0, c1 = -1.0 / 6.0, c2 = 1.0 / 120.0, c3 = -1.0 / 5040.0,
-                   c4 = 1.0 / 362880.0, c5 = -1.0 / 39916800.0, c6 = 1.0 / 6227020800.0,
-                   c7 = -1.0 / 1307674368000.0, c8 = 1.0 / 355687428096000.0,
-                   c9 = -1.0 / 121645100408832000.0, c10 = 1.0 / 51090942171709440000.0;
-  const double z = y2, z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
-  const double r0 = (c0 + c1 * z) + (c2 + c3 * z) * z2, r1 = (c4 + c5 * z) + (c6 + c7 * z) * z2;
-  const double r2 = (c8 + c9 * z) + c10 * z2;
-  return y * ((r0 + r1 * z4) + r2 * z8);
+  const double y = std::min(x, 3.141592653589793 - x), z = y * y;
+  constexpr double q0 = -0.16666666666666186, q1 = 0.008333333333285542,
+                   q2 = -0.00019841269825056248, q3 = 2.7557316600551565e-06,
+                   q4 = -2.505188027380256e-08, q5 = 1.6048095403251866e-10,
+                   q6 = -7.373344513997585e-13;
+  // Estrin's scheme in z (short dependency chains).
+  const double z2 = z * z, z4 = z2 * z2;
+  const double r0 = (q0 + q1 * z) + (q2 + q3 * z) * z2, r1 = (q4 + q5 * z) + q6 * z2;
+  return y + (y * z) * (r0 + r1 * z4);
 }
 
 struct BondLaw {
