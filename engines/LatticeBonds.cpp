@@ -13,14 +13,30 @@ namespace {
 // Where no body is: far from every body, so a bond to it has F = 0 (u > delta) and 0 / |d| = 0.
 constexpr double kFar = 1e100;
 
+// Slot i's length |d| and intact bit (0 or 1) for bondCoefficients.
+[[gnu::always_inline]] inline void measure(const double* __restrict x, const double* __restrict y,
+                                           const double* __restrict z, std::ptrdiff_t offset,
+                                           const std::uint16_t* __restrict bits, int d, int i,
+                                           double& len, double& intact) {
+  len = bondLength(x[i + offset] - x[i], y[i + offset] - y[i], z[i + offset] - z[i]);
+  intact = static_cast<double>((bits[i] >> d) & 1u);
+}
+
+// eq. 4.7: u = |xj - xi| - b0; a broken bond: 0 x F (branch-free, exact)
+[[gnu::always_inline]] inline double coefficient(const BondLaw& law, double b0, double len,
+                                                 double intact) {
+  return intact * law.force(len - b0) / len;
+}
+
 // coef[i] = intact F(u) / |d| of the bond from site i to site i + offset, for the sites [0, n) of
 // a plane: the force on i is coef (x_j - x_i). The arithmetic is the general path's
 // (BondForce.cpp bondCoefficients) operation for operation. A free function over restrict
 // pointers kept out of line, so that g++ 12 vectorises it (structure of arrays, contiguous loads),
-// at the CPU's vector width (core/VectorClones.hpp). Two loops per chunk of sites, the lengths
-// first, then the law: in one loop a slot's chain of dependent operations (square root, sine,
-// division) was too long for the out-of-order window to overlap enough slots (the split pass is
-// about 7 % faster on Zen 5).
+// at the CPU's vector width (core/VectorClones.hpp). In chunks of sites, each loop iteration
+// computes a slot's law and division and the square root of the slot one chunk ahead: two short
+// independent chains, so the divider (square roots and divisions) and the other units work at
+// once. In one loop per slot, a slot's chain (square root, sine, division) was too long for the
+// out-of-order window to overlap enough slots.
 // Two sites without a body give 0 / 0: only sites without a body read that coefficient.
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
 bondCoefficients(int n, const double* __restrict x, const double* __restrict y,
@@ -28,16 +44,20 @@ bondCoefficients(int n, const double* __restrict x, const double* __restrict y,
                  const std::uint16_t* __restrict bits, int d, BondLaw law, double b0,
                  double* __restrict coef) {
   constexpr int kChunk = 256;
-  double len[kChunk], intact[kChunk];
+  double len0[kChunk], intact0[kChunk], len1[kChunk], intact1[kChunk];
+  double *len = len0, *intact = intact0, *lenAhead = len1, *intactAhead = intact1;
+  for (int i = 0; i < std::min(kChunk, n); ++i)
+    measure(x, y, z, offset, bits, d, i, len[i], intact[i]);
   for (int c = 0; c < n; c += kChunk) {
-    const int m = std::min(kChunk, n - c);
-    const double *xc = x + c, *yc = y + c, *zc = z + c;
-    for (int i = 0; i < m; ++i) {
-      len[i] = bondLength(xc[i + offset] - xc[i], yc[i + offset] - yc[i], zc[i + offset] - zc[i]);
-      intact[i] = static_cast<double>((bits[c + i] >> d) & 1u);
+    const int m = std::min(kChunk, n - c), ahead = std::clamp(n - c - kChunk, 0, kChunk);
+    const int next = c + kChunk;
+    int i = 0;
+    for (; i < ahead; ++i) {
+      measure(x + next, y + next, z + next, offset, bits + next, d, i, lenAhead[i], intactAhead[i]);
+      coef[c + i] = coefficient(law, b0, len[i], intact[i]);
     }
-    // eq. 4.7: u = |xj - xi| - b0; a broken bond: 0 x F (branch-free, exact)
-    for (int i = 0; i < m; ++i) coef[c + i] = intact[i] * law.force(len[i] - b0) / len[i];
+    for (; i < m; ++i) coef[c + i] = coefficient(law, b0, len[i], intact[i]);
+    std::swap(len, lenAhead), std::swap(intact, intactAhead);
   }
 }
 
