@@ -312,6 +312,7 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
   const auto [nx, ny, nz] = cells_;
   const double *xs = xs_.data(), *ys = ys_.data(), *zs = zs_.data();
   const std::uint16_t* bits = intact_.data();
+  const std::uint32_t* site = site_.data();
   const std::ptrdiff_t plane = plane_, row = row_;
   // Slabs of planes: each computes the coefficients of its planes and those of the plane below
   // that reach up into the slab (every bond once, those twice), two planes at a time, then sums
@@ -361,10 +362,13 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
           }
           sumBonds(static_cast<int>(planeSites), xs + s0, ys + s0, zs + s0, offset.data(),
                    coef.data(), fx, fy, fz);
+          // The plane's bodies (bounds and sites held locally: f's stores could alias members).
           const std::size_t rows = static_cast<std::size_t>(ny * (Z - 1));
-          for (auto q = rowStart_[rows]; q < rowStart_[rows + static_cast<std::size_t>(ny)]; ++q) {
-            const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(site_[q]) - s0;
-            f[firstBody_ + static_cast<Index>(q)] += Vec3(fx[i], fy[i], fz[i]);
+          const std::uint32_t qEnd = rowStart_[rows + static_cast<std::size_t>(ny)];
+          Vec3* fq = f + firstBody_;
+          for (auto q = rowStart_[rows]; q < qEnd; ++q) {
+            const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(site[q]) - s0;
+            fq[q] += Vec3(fx[i], fy[i], fz[i]);
           }
         }
       },
