@@ -124,7 +124,7 @@ void HertzLaw::indexContacts(const Scene& s) {
   const auto& c = s.contacts;
   if (indexed_ == std::pair{c.rebuilds, c.size()}) return;
   const Bodies& b = s.bodies;
-  gather_.build(c.byBody);
+  gather_.build(c.byBody, c.i.data(), c.j.data());
   laws_.clear();
   lawOf_.clear(), lawOf_.shrink_to_fit(); // allocated once a second law shows up
   indexed_ = {c.rebuilds, c.size()};

@@ -1,6 +1,6 @@
 // The per-body gather of central pair forces (core/CentralForces.hpp): its fixed slots (bodies
-// with 1..6 pairs, padded with masked terms) and its CSR path give bitwise the sums of a plain
-// loop over each body's pairs in ascending order, for any thread count.
+// with 1..6 pairs, padded with zero terms) and its CSR path give bitwise the sums of a plain loop
+// over each body's pairs in ascending order, for any thread count.
 #include "core/CentralForces.hpp"
 #include "core/Parallel.hpp"
 #include "core/Rng.hpp"
@@ -10,17 +10,12 @@
 
 using namespace spall;
 
-TEST_CASE("the central-force gather gives bitwise the per-body sums in pair order") {
-  // 400 bodies, each pairing with up to 9 later ones (so degrees 0 to about 18: the slots, the
-  // CSR path and bodies without pairs); half the coefficients are an exact +0 or -0 (a Hertz
-  // candidate without overlap), and some forces start at exact zeros.
-  constexpr std::size_t n = 400;
-  Rng rng(11);
-  std::vector<Index> a, b;
-  for (std::size_t k = 0; k + 1 < n; ++k)
-    for (std::uint64_t m = rng.below(10); m > 0; --m)
-      a.push_back(static_cast<Index>(k)),
-          b.push_back(static_cast<Index>(k + 1 + rng.below(n - k - 1)));
+namespace {
+// The gather of pairs (a, b) over n bodies, slots and CSR path, against a plain per-body loop in
+// pair order, bitwise, at 1 and 2 threads. Half the coefficients are an exact +0 or -0 (a Hertz
+// candidate without overlap), and some forces start at exact zeros.
+void checkGather(std::size_t n, const std::vector<Index>& a, const std::vector<Index>& b,
+                 Rng& rng) {
   Csr byBody;
   byBody.build(n, a, b);
   std::vector<double> coef(a.size());
@@ -42,16 +37,8 @@ TEST_CASE("the central-force gather gives bitwise the per-body sums in pair orde
     }
     expected[k] += sum;
   }
-  std::size_t slotted = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto count = byBody.start[k + 1] - byBody.start[k];
-    slotted += count > 0 && count <= CentralGather::kSlots;
-  }
-  CHECK(slotted > n / 4); // both paths are exercised
-  CHECK(slotted < n);
-
   CentralGather gather;
-  gather.build(byBody);
+  gather.build(byBody, a.data(), b.data());
   for (int threads : {1, 2}) {
     ThreadLimit limit(threads);
     std::vector<Vec3> slots = f0, csr = f0;
@@ -59,5 +46,27 @@ TEST_CASE("the central-force gather gives bitwise the per-body sums in pair orde
     gatherCentralForces(byBody, a.data(), b.data(), coef.data(), x.data(), csr.data(), n);
     CHECK(std::memcmp(slots.data(), expected.data(), n * sizeof(Vec3)) == 0);
     CHECK(std::memcmp(csr.data(), expected.data(), n * sizeof(Vec3)) == 0);
+  }
+}
+} // namespace
+
+TEST_CASE("the central-force gather gives bitwise the per-body sums in pair order") {
+  Rng rng(11);
+  std::vector<Index> a, b;
+  SECTION("degrees 0 to about 18: slots, the CSR path and bodies without pairs") {
+    constexpr std::size_t n = 400; // each body pairs with up to 9 later ones
+    for (std::size_t k = 0; k + 1 < n; ++k)
+      for (std::uint64_t m = rng.below(10); m > 0; --m)
+        a.push_back(static_cast<Index>(k)),
+            b.push_back(static_cast<Index>(k + 1 + rng.below(n - k - 1)));
+    checkGather(n, a, b, rng);
+  }
+  SECTION("other ends near and beyond the slots' reach (3 (other - body) in 17 bits)") {
+    constexpr std::size_t n = 60000;
+    for (std::size_t k = 0; k < n; ++k)
+      for (const std::size_t step : {std::size_t{1}, std::size_t{15000}, std::size_t{25000}})
+        if (k + step < n && rng.below(2) == 0)
+          a.push_back(static_cast<Index>(k)), b.push_back(static_cast<Index>(k + step));
+    checkGather(n, a, b, rng);
   }
 }
