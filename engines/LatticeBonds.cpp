@@ -76,36 +76,27 @@ inline void store(double* p, const Lanes& v) {
 
 // f[i] = sum over the 26 bonds e of site i, in the order e, of coef[e][i] (x_{i + offset[e]} -
 // x_i), for the sites [0, n) of a plane: the general path's per-body gather, operation for
-// operation. Blocks of kBlock x 8 sites keep their sums in registers while the loop runs over the
+// operation. Each block of 8 sites keeps its sums in registers while the loop runs over the
 // bonds, so each bond's pointer and offset are loaded once per block (with the bond loop unrolled
 // and the sites vectorised by g++, the 104 streams' pointers did not fit in registers: half the
-// loads were pointer reloads and spilled coefficients).
+// loads were pointer reloads and spilled coefficients). Blocks of 16 or 24 sites were no faster.
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
 sumBonds(int n, const double* __restrict x, const double* __restrict y, const double* __restrict z,
          const std::ptrdiff_t* __restrict offset, const double* const* __restrict coef,
          double* __restrict fx, double* __restrict fy, double* __restrict fz) {
-  constexpr int kBlock = 2, kSites = kBlock * kLanes;
   int i = 0;
-  for (; i + kSites <= n; i += kSites) {
-    Lanes sx[kBlock] = {}, sy[kBlock] = {}, sz[kBlock] = {};
+  for (; i + kLanes <= n; i += kLanes) {
+    Lanes sx = {}, sy = {}, sz = {}, xi, yi, zi;
+    load(xi, x + i), load(yi, y + i), load(zi, z + i);
     for (int e = 0; e < 2 * LatticeBonds::kForward; ++e) {
-      const double* c = coef[e] + i;
       const std::ptrdiff_t o = offset[e] + i;
-#pragma GCC unroll 4
-      for (int k = 0; k < kBlock; ++k) {
-        const int s = i + k * kLanes;
-        Lanes ck, a, b;
-        load(ck, c + k * kLanes);
-        sx[k] += ck * (load(a, x + o + k * kLanes) - load(b, x + s));
-        sy[k] += ck * (load(a, y + o + k * kLanes) - load(b, y + s));
-        sz[k] += ck * (load(a, z + o + k * kLanes) - load(b, z + s));
-      }
+      Lanes c, xj, yj, zj;
+      load(c, coef[e] + i);
+      sx += c * (load(xj, x + o) - xi);
+      sy += c * (load(yj, y + o) - yi);
+      sz += c * (load(zj, z + o) - zi);
     }
-#pragma GCC unroll 4
-    for (int k = 0; k < kBlock; ++k) {
-      const int s = i + k * kLanes;
-      store(fx + s, sx[k]), store(fy + s, sy[k]), store(fz + s, sz[k]);
-    }
+    store(fx + i, sx), store(fy + i, sy), store(fz + i, sz);
   }
   for (; i < n; ++i) {
     double sx = 0, sy = 0, sz = 0;
