@@ -145,7 +145,8 @@ void Runner::checkStability(bool beforeCheckpoint) {
     const Index k = *body;
     what = !b.x[k].allFinite() ? "position" : !b.v[k].allFinite() ? "velocity" : "force";
     what = "non-finite " + what + " of body " + std::to_string(b.id[k]);
-  } else if (runaway_.check(scene_.stepIndex, scene_.kineticEnergy())) {
+  } else if (KineticRunaway::due(scene_.stepIndex) &&
+             runaway_.check(scene_.stepIndex, scene_.kineticEnergy())) {
     Index fastest = 0; // the body with the largest kinetic energy
     for (std::size_t k = 1; k < b.size(); ++k)
       if (b.m[k] * b.v[k].squaredNorm() > b.m[fastest] * b.v[fastest].squaredNorm())

@@ -59,7 +59,7 @@ double criticalTimeStep(const Scene& s) {
 }
 
 bool KineticRunaway::check(std::int64_t step, double kinetic) {
-  if (step % window != 0) return false;
+  if (!due(step)) return false;
   if (last_ > 0 && kinetic >= 2 * last_) {
     // From rest (an elastic-plastic contact comes to a perfect rest under a held load, and the
     // unloading then sets it moving): a window that starts below kRest of the run's largest

@@ -52,6 +52,8 @@ public:
   static constexpr double factor = 1e8;
   static constexpr double kRest = 1e-6; // below this fraction of the peak: at rest
   // Feeds the kinetic energy after step `step`; true once it ran away.
+  // Whether check() looks at this step (so the kinetic energy, a serial sum, is summed only then).
+  static bool due(std::int64_t step) { return step % window == 0; }
   bool check(std::int64_t step, double kinetic);
   double growth() const { return growth_; }     // over the current growing windows
   std::int64_t since() const { return since_; } // step where they began
