@@ -59,11 +59,13 @@ public:
   virtual std::string progress(const Scene&) const { return ""; }
   // Ends the run by itself (Scene::requestStop), so run.steps = until_stop may rely on it.
   virtual bool endsRun() const { return false; }
-  // Reads the committed per-pair contact forces (Scene::contactForceOn): the contact laws then
-  // fill them at setup and once per step.
+  // Reads the committed per-pair contact forces (Scene::contactForceOn), so a contact law must be
+  // in the list.
   virtual bool readsContactForces() const { return false; }
-  // A contact law: adds its committed per-pair forces into Scene::committedPairForces().
+  // A contact law: adds its per-pair forces at the committed state into `out` (aligned with
+  // Scene::contacts), when Scene::pairForces() is first read after a step or a collider rebuild.
   virtual bool fillsContactForces() const { return false; }
+  virtual void addCommittedPairForces(const Scene&, std::vector<Vec3>& out) { (void)out; }
   // Checkpoint/restart (docs/checkpoint.md): every member that changes after setup (counters,
   // accumulated work, controller state, output positions), so that a run resumed from a
   // checkpoint continues bit for bit. On resume, restoreState runs after setup on a scene

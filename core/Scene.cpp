@@ -77,7 +77,6 @@ void Scene::setup() {
   if (reader && !filled)
     throw ConfigError(reader->label() + " reads the contact forces: add a contact law (hertz_law) "
                                         "to engines.list");
-  contactForcesWanted_ |= reader != nullptr;
   // Setup in an order where engines can rely on earlier stages: collider before integrator.
   std::vector<Engine*> setupOrder = stepOrder_;
   std::stable_sort(setupOrder.begin(), setupOrder.end(), [](Engine* a, Engine* b) {
@@ -116,26 +115,19 @@ void Scene::acceptEvaluation(double weightSeconds) {
   for (auto* e : forceEngines_) e->acceptEvaluation(weightSeconds);
 }
 
-// The array belongs to one (step, collider rebuild): the first contact law to fill it in a new
-// one starts from zero, later ones add.
-bool Scene::pairForcesCurrent() const {
-  return pairForcesOf_ == std::pair{stepIndex, contacts.rebuilds} &&
-         pairForces_.size() == contacts.size();
-}
-
-std::vector<Vec3>& Scene::committedPairForces() {
-  if (!pairForcesCurrent()) {
-    pairForces_.assign(contacts.size(), Vec3::Zero());
-    pairForcesOf_ = {stepIndex, contacts.rebuilds};
-  }
-  return pairForces_;
-}
-
+// The cache belongs to one (step, collider rebuild); the contact laws add into zeros. Within a
+// step the committed state does not change after the integrator (AfterStep engines commit bonds
+// and plastic history, not positions), so filling on the first read gives the forces a fill
+// right after the step would.
 const std::vector<Vec3>& Scene::pairForces() const {
-  if (!pairForcesCurrent())
-    throw std::logic_error("contact forces of step " + std::to_string(stepIndex) +
-                           " were not filled: an engine reading them must say so "
-                           "(Engine::readsContactForces) or call Scene::requestContactForces()");
+  const std::pair of{stepIndex, contacts.rebuilds};
+  if (pairForcesOf_ == of && pairForces_.size() == contacts.size()) return pairForces_;
+  pairForces_.resize(contacts.size());
+  parallelFor(
+      pairForces_.size(), [&](std::size_t p) { pairForces_[p] = Vec3::Zero(); }, 4096);
+  for (auto& e : engines_)
+    if (e->fillsContactForces()) e->addCommittedPairForces(*this, pairForces_);
+  pairForcesOf_ = of;
   return pairForces_;
 }
 

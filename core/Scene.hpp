@@ -60,15 +60,12 @@ public:
   bool eventNow() const { return eventStep_ == stepIndex; }
 
   // Contact forces at the committed state: per candidate pair (force on the pair's i, aligned
-  // with `contacts`), filled by the contact laws at setup and after every step when an engine
-  // reads them (Engine::readsContactForces) or requestContactForces() was called before setup.
-  void requestContactForces() { contactForcesWanted_ = true; }
-  bool contactForcesWanted() const { return contactForcesWanted_; }
-  // For contact laws: this step's array to add into (zeroed at its first call in a step).
-  std::vector<Vec3>& committedPairForces();
-  const std::vector<Vec3>& pairForces() const; // throws std::logic_error if not filled
-  Vec3 contactForceOn(Index body) const;       // sum over the body's pairs [N]
-  std::size_t contactsOf(Index body) const;    // the body's pairs with a nonzero force
+  // with `contacts`), filled by the contact laws (Engine::addCommittedPairForces) when first read
+  // in a step (or after a collider rebuild): a run whose readers need them every 50th step
+  // (ph_recorder) computes them every 50th step, not after every step.
+  const std::vector<Vec3>& pairForces() const;
+  Vec3 contactForceOn(Index body) const;    // sum over the body's pairs [N]
+  std::size_t contactsOf(Index body) const; // the body's pairs with a nonzero force
 
   EnergyLedger energy() const; // includes kinetic under potential["kinetic"]
   double kineticEnergy() const;
@@ -81,10 +78,8 @@ private:
   std::string stopReason_;
   std::int64_t eventStep_ = -1;
   bool isSetUp_ = false;
-  bool contactForcesWanted_ = false;
-  std::vector<Vec3> pairForces_;
-  std::pair<std::int64_t, std::int64_t> pairForcesOf_{-1, -1}; // (stepIndex, contacts.rebuilds)
-  bool pairForcesCurrent() const;
+  mutable std::vector<Vec3> pairForces_; // a cache of the committed state's
+  mutable std::pair<std::int64_t, std::int64_t> pairForcesOf_{-1, -1}; // (step, contacts.rebuilds)
 };
 
 } // namespace spall

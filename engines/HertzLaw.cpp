@@ -34,7 +34,6 @@ void HertzLaw::setup(Scene& s) {
   if (plastic_.enabled()) plastic_.setup(s);
   validity_ = HertzValidity();
   validity_.observe(s); // the initial state (the collider is set up before force engines)
-  fillCommitted(s);
 }
 
 void HertzLaw::finish(Scene&) {
@@ -162,11 +161,8 @@ std::size_t HertzLaw::memoryBytes() const {
          gather_.memoryBytes();
 }
 
-// Once per step, and only when an engine reads them: the pair forces at the committed state,
-// through the vectorised pass (coef_ of the step's last evaluation is not read any more).
-void HertzLaw::fillCommitted(Scene& s) {
-  if (!s.contactForcesWanted()) return;
-  auto& out = s.committedPairForces();
+// coef_ of the step's last evaluation is not read any more: overwritten here.
+void HertzLaw::addCommittedPairForces(const Scene& s, std::vector<Vec3>& out) {
   if (plastic_.enabled()) return plastic_.addPairForces(s, out);
   const auto& c = s.contacts;
   const Vec3* x = s.bodies.x.data();

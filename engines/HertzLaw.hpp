@@ -23,12 +23,10 @@ public:
   explicit HertzLaw(Params& p);
   void setup(Scene& s) override;
   void addForces(const Scene& s, const State& st, Vec3* f) override;
-  // Commit: the plastic history, the validity monitor and the committed-state pair forces
-  // (Scene::contactForceOn).
+  // Commit: the plastic history and the validity monitor.
   void step(Scene& s) override {
     if (plastic_.enabled()) plastic_.commit(s);
     validity_.observe(s);
-    fillCommitted(s);
   }
   void finish(Scene& s) override;
   void reportSummary(const Scene& s, std::map<std::string, std::string>& out) const override;
@@ -37,6 +35,8 @@ public:
   // The validity monitor, of the committed state.
   const HertzValidity& validity() const { return validity_; }
   bool fillsContactForces() const override { return true; }
+  // The pair forces at the committed state, through the vectorised pass (Scene::pairForces).
+  void addCommittedPairForces(const Scene& s, std::vector<Vec3>& out) override;
   const ElasticPlasticContact& plastic() const { return plastic_; }
   // The validity monitor's peaks and the plastic history; the per-pair caches are refilled (a
   // restored contact list may carry the rebuild count they were filled for).
@@ -55,7 +55,6 @@ public:
 private:
   PairLaw pairLaw(const Scene& s, std::size_t pair) const;
   double eStar(const Scene& s, std::size_t pair) const;
-  void fillCommitted(Scene& s);
   // laws_, lawOf_ and gather_ for the current contact list (if it changed since the last call).
   void indexContacts(const Scene& s);
   void fillHertzCoefficients(const Scene& s, const State& st); // eq. 4.6 into coef_

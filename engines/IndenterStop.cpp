@@ -23,9 +23,13 @@ bool IndenterStop::follows(const Engine& other) const {
 
 void IndenterStop::step(Scene& s) {
   const Index ind = drive_->indenter();
-  const bool inContact = s.contactsOf(ind) > 0;
+  // The contact is looked at (the pair forces computed, Scene::pairForces) only while it can
+  // change the outcome: until the first touch, and during unloading until it is lost.
+  const bool unloading = drive_->unloading(s.time);
+  const bool look = !hf_ && (!touched_ || unloading);
+  const bool inContact = look && s.contactsOf(ind) > 0;
   touched_ |= inContact;
-  if (!hf_ && touched_ && !inContact && drive_->unloading(s.time)) {
+  if (look && touched_ && !inContact && unloading) {
     const double h = drive_->depth(s);
     hf_ = h, lostTime_ = s.time, lostLoad_ = drive_->load(s);
     s.markEvent(); // a row of ph.csv at this moment

@@ -52,7 +52,6 @@ std::unique_ptr<Scene> layered(const std::vector<std::string>& texts) {
   auto s = std::make_unique<Scene>();
   s->outputDir = test::freshDir("groups").string();
   buildScene(c, *s, 1, Registry::global());
-  s->requestContactForces();
   s->setup();
   return s;
 }

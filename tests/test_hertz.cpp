@@ -30,7 +30,6 @@ TEST_CASE("Hertz impact of two equal spheres matches the closed form") {
                                 "\n";
   auto s =
       test::sceneFromIni(test::headOnPair(R, v, dt, "collider hertz_law rk4", materials), false);
-  s->requestContactForces();
   s->setup();
   const Bodies& b = s->bodies;
   auto overlap = [&] { return 2 * R - (b.x[1] - b.x[0]).norm(); };
@@ -80,7 +79,6 @@ position = -10e-6 0 0
 list = collider hertz_law rk4
 )",
                               false);
-  s->requestContactForces();
   s->setup();
   auto* hertz = s->find<HertzLaw>();
   auto* collider = s->find<Collider>();
