@@ -20,6 +20,7 @@
 //   BM_HertzLaw      HertzLaw::addForces, one evaluation
 //   BM_Rk4Step       Scene::step: collider, bond_force, hertz_law, local_damper, rk4
 //   BM_VerletStep    the same list with velocity_verlet instead of rk4
+//   BM_Rk4BreakOverIntact  the two RK4 steps alternately (49^3): the ratio of their medians
 //   BM_Rk4StepBreak  the RK4 step of a block stretched isotropically so that u = 0.8 delta_face
 //                    for face bonds; with the default pair_distance reading delta grows like
 //                    sqrt(b0), so corner bonds reach 0.8 3^(1/4) = 1.05 of their delta and all
@@ -304,6 +305,37 @@ void BM_Rk4StepBreak(benchmark::State& st) {
   runSteps(st, Kind::Break);
 }
 
+// The breaking and the intact RK4 step alternately, one of each per iteration: their ratio from
+// the same seconds of the machine. BM_Rk4Step and BM_Rk4StepBreak run a minute apart, and the
+// speed of the shared machine drifts by more than the cost of the ruptures in that time.
+void BM_Rk4BreakOverIntact(benchmark::State& st) {
+  const int threads = static_cast<int>(st.range(1));
+  ThreadLimit limit(threads);
+  Fixture* fx[2] = {&fixture(static_cast<int>(st.range(0)), Kind::Rk4),
+                    &fixture(static_cast<int>(st.range(0)), Kind::Break)};
+  for (Fixture* f : fx) f->restore(), f->scene.step(); // untimed (runSteps)
+  std::vector<double> times[2];
+  for (auto _ : st) {
+    double total = 0;
+    for (int k = 0; k < 2; ++k) {
+      fx[k]->restore();
+      const auto t0 = Clock::now();
+      fx[k]->scene.step();
+      const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+      times[k].push_back(t);
+      total += t;
+    }
+    st.SetIterationTime(total);
+  }
+  for (Fixture* f : fx) f->restore();
+  for (auto& v : times) std::sort(v.begin(), v.end());
+  sizeCounters(st, *fx[0], threads);
+  const double intact = times[0][times[0].size() / 2], broken = times[1][times[1].size() / 2];
+  st.counters["intact_ms"] = 1e3 * intact;
+  st.counters["breaking_ms"] = 1e3 * broken;
+  st.counters["breaking_over_intact"] = broken / intact; // of the medians
+}
+
 // ---------------------------------------------------------------------------------------------
 // Memory: resident set growth from building the 49^3 RK4 scene and running a few steps.
 
@@ -451,6 +483,13 @@ BENCHMARK(BM_HertzLaw)->Apply(sizesAndThreads)->Unit(benchmark::kMicrosecond)->M
 BENCHMARK(BM_Rk4Step)->Apply(sizesAndThreads)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 BENCHMARK(BM_VerletStep)->Apply(sizesAndThreads)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 BENCHMARK(BM_Rk4StepBreak)->Apply(sizesAndThreads)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+BENCHMARK(BM_Rk4BreakOverIntact)
+    ->ArgNames({"sites", "threads"})
+    ->Args({49, 1})
+    ->Args({49, 2})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2);
 BENCHMARK(BM_VerletStep)->Apply(million)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Rk4Step)->Apply(million)->Unit(benchmark::kMillisecond);
 

@@ -64,7 +64,7 @@ if [ -z "${SPALL_BENCH_REPORT_ONLY:-}" ]; then
     bench mem106 '^BM_Memory/sites:106/'
     sizes="23|49|106"
   fi
-  bench main "^BM_(BondForce|HertzLaw|Rk4Step|VerletStep|Rk4StepBreak)/sites:($sizes)/" "$@"
+  bench main "^BM_(BondForce|HertzLaw|Rk4Step|VerletStep|Rk4StepBreak|Rk4BreakOverIntact)/sites:($sizes)/" "$@"
   if [ -n "${SPALL_BENCH_BASE:-}" ]; then
     exe=$baseExe bench base "^BM_(BondForce|HertzLaw|Rk4Step|VerletStep|Rk4StepBreak)/sites:49/"
     echo "$SPALL_BENCH_BASE" >"$work/base.commit"

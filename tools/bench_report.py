@@ -122,8 +122,10 @@ def report(path, stat):
             verlet = get("BM_VerletStep", s, t, "ms_per_step")
             frac = get("BM_Rk4StepBreak", s, t, "broken_fraction")
             fr = "-" if frac is None else f"{100 * frac:.0f} %"
+            alt = get("BM_Rk4BreakOverIntact", s, t, "breaking_over_intact")
+            alt = "" if alt is None else f", alternating {fmt(alt)}"
             print(f"  {s}^3, {t} thread{'s' if t > 1 else ' '}: breaking/intact RK4 = "
-                  f"{fmt(ratio(brk, intact))} ({fr} of the bonds break in the step),  "
+                  f"{fmt(ratio(brk, intact))}{alt} ({fr} of the bonds break in the step),  "
                   f"RK4/Verlet = {fmt(ratio(intact, verlet))}")
     for s in sizes:
         c, o = get("BM_HertzLaw", s, 1, "candidates"), get("BM_HertzLaw", s, 1, "overlapping")
