@@ -205,8 +205,10 @@ bool LatticeBonds::setup(const Scene& s, const BondLattice& block,
     }
   }
   if (k != endBond()) return false;
+  // A direction without a bond (a block one site thick) gets a law of zero force: the default
+  // one, delta = 0, gives 0 x sin(inf x 0) = NaN, which the zero intact bits do not clear.
   for (d = 0; d < kForward; ++d)
-    if (lawIndex[d] >= 0) law_[d] = laws[static_cast<std::size_t>(lawIndex[d])];
+    law_[d] = lawIndex[d] >= 0 ? laws[static_cast<std::size_t>(lawIndex[d])] : BondLaw{0, 1, 0};
   rowStart_.assign(static_cast<std::size_t>(ny) * nz + 1, 0);
   for (std::size_t q = 0; q < np; ++q)
     ++rowStart_[static_cast<std::size_t>(bd.id[firstBody_ + static_cast<Index>(q)] -

@@ -125,3 +125,27 @@ TEST_CASE("a block whose bonds were edited after the build stays on the general 
   s->setup();
   CHECK(s->find<BondForce>()->latticeBonds() == 0);
 }
+
+// A block one site thick in x, y or z, or a single site, has directions without any bond: the
+// lattice path must still give the general path's forces (finite, bitwise).
+TEST_CASE("blocks one site thick give the general path's forces") {
+  for (const char* size :
+       {"0.348e-6 0.232e-6 0.116e-6", "0.116e-6 0.348e-6 0.232e-6", "0.116e-6 0.116e-6 0.116e-6"}) {
+    INFO("lattice size " << size);
+    std::vector<Vec3> f[2];
+    for (const bool general : {false, true}) {
+      auto s = test::sceneFromIni(
+          std::string("[lattice]\nsize = ") + size +
+              "\nradius = 58e-9\n[engines]\nlist = bond_force rk4\n[rk4]\ndt = 1e-12\n",
+          false);
+      Rng rng(5);
+      for (auto& x : s->bodies.x) x += 2e-9 * Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+      if (general) s->bonds.lattices.clear();
+      s->setup();
+      REQUIRE(s->find<BondForce>()->latticeBonds() == (general ? 0 : s->bonds.size()));
+      s->evaluateForces({s->bodies.x.data(), s->bodies.v.data(), 0}, f[general]);
+    }
+    REQUIRE(f[0].size() == f[1].size());
+    CHECK(std::memcmp(f[0].data(), f[1].data(), f[0].size() * sizeof(Vec3)) == 0);
+  }
+}
