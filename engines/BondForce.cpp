@@ -280,6 +280,7 @@ double BondForce::addRuptureEnergies(
   for (const BondLaw& l : laws_) energy.push_back(l.ruptureEnergy());
   std::size_t e = 0;
   for (const auto& [first, end] : ranges) { // a range lies in one law run
+    if (e == bonds.size()) break;           // (no bonds at all: no runs)
     const LawRun& run = runOf(first);
     for (; e < bonds.size() && bonds[e] < end; ++e) sum += energy[lawIndexIn(run, bonds[e])];
   }

@@ -127,7 +127,7 @@ TEST_CASE("a block whose bonds were edited after the build stays on the general 
 }
 
 // A block one site thick in x, y or z, or a single site, has directions without any bond: the
-// lattice path must still give the general path's forces (finite, bitwise).
+// lattice path must still give the general path's forces (finite, bitwise), after a step too.
 TEST_CASE("blocks one site thick give the general path's forces") {
   for (const char* size :
        {"0.348e-6 0.232e-6 0.116e-6", "0.116e-6 0.348e-6 0.232e-6", "0.116e-6 0.116e-6 0.116e-6"}) {
@@ -143,6 +143,7 @@ TEST_CASE("blocks one site thick give the general path's forces") {
       if (general) s->bonds.lattices.clear();
       s->setup();
       REQUIRE(s->find<BondForce>()->latticeBonds() == (general ? 0 : s->bonds.size()));
+      s->step(); // BondForce::step on a block with few or no bonds
       s->evaluateForces({s->bodies.x.data(), s->bodies.v.data(), 0}, f[general]);
     }
     REQUIRE(f[0].size() == f[1].size());
