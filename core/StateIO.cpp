@@ -5,6 +5,7 @@ namespace spall {
 
 void StateReader::raw(void* p, std::size_t n) {
   if (n > left()) fail("truncated");
+  if (n == 0) return; // an empty vector's data() may be null, which memcpy may not be given
   std::memcpy(p, p_, n);
   p_ += n;
 }

@@ -1,6 +1,6 @@
 // BondLengths: every bond length comes back exactly as stored, through the table of distinct
 // values (a lattice's three: 2 B per bond) and past it (more distinct lengths than the 16-bit index
-// holds: plain doubles), also after a checkpoint round trip.
+// holds: plain doubles), also after a checkpoint round trip. StateIO reads back an empty vector.
 #include "core/BondLengths.hpp"
 #include "core/StateIO.hpp"
 #include <catch2/catch.hpp>
@@ -49,4 +49,15 @@ TEST_CASE("BondLengths: a restored table takes further lengths") {
   r.get(back);
   back.push_back(2.0), back.push_back(3.0);
   CHECK(sameAs(back, {1.0, 2.0, 2.0, 3.0}));
+}
+
+TEST_CASE("StateIO: empty vectors round-trip") {
+  // An empty vector's data() is null: the reader must not hand it to memcpy (UBSan, .ci/run).
+  StateWriter w;
+  std::vector<double> empty, back{1.0};
+  w.put(empty);
+  StateReader r(w.bytes().data(), w.bytes().size(), "test");
+  r.get(back);
+  CHECK(r.atEnd());
+  CHECK(back.empty());
 }
