@@ -40,4 +40,15 @@ Index Bodies::unique(GroupId g, const std::string& user) const {
   return found;
 }
 
+void Bodies::requireAny(const std::vector<std::uint8_t>& selection, const std::string& user,
+                        const std::string& consequence) const {
+  for (const GroupId g : group)
+    if (selection[g]) return;
+  std::string names;
+  for (std::size_t g = 0; g < selection.size(); ++g)
+    if (selection[g]) names += (names.empty() ? "" : " ") + groups.name(static_cast<GroupId>(g));
+  throw ConfigError(user + ": the scene has no body of group " +
+                    (names.empty() ? "(none given)" : names) + ", so " + consequence);
+}
+
 } // namespace spall

@@ -35,6 +35,10 @@ struct Bodies {
   bool isTool(Index k) const { return groups.isTool(group[k]); }
   // The one body of group g; ConfigError naming `user` if there is none or more than one.
   Index unique(GroupId g, const std::string& user) const;
+  // ConfigError "user: the scene has no body of group ..., so consequence" if no body's group is
+  // in the selection (by GroupId, Config::groupSet): an engine would silently act on nothing.
+  void requireAny(const std::vector<std::uint8_t>& selection, const std::string& user,
+                  const std::string& consequence) const;
 };
 
 } // namespace spall

@@ -37,13 +37,7 @@ void BoundaryConditions::setup(Scene& s) {
   for (std::size_t k = 0; k < b.size(); ++k)
     if (groups_[b.group[k]])
       lo = lo.cwiseMin(b.x[k]), hi = hi.cwiseMax(b.x[k]), rmax = std::max(rmax, b.r[k]);
-  if (rmax == 0 && !faces_.empty()) { // no body in groups_ (radii are positive)
-    std::string names;
-    for (std::size_t g = 0; g < groups_.size(); ++g)
-      if (groups_[g]) names += (names.empty() ? "" : " ") + b.groups.name(static_cast<GroupId>(g));
-    throw ConfigError(label() + ".groups: the scene has no body of group " +
-                      (names.empty() ? "(none given)" : names) + ", so no face can be fixed");
-  }
+  if (!faces_.empty()) b.requireAny(groups_, label() + ".groups", "no face can be fixed");
   const double depth = depthFactor_ * rmax;
   fixed_ = 0;
   for (std::size_t k = 0; k < b.size(); ++k) {

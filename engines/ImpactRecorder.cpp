@@ -22,6 +22,7 @@ bool ImpactRecorder::isSample(const Scene& s, std::size_t k) const {
 }
 
 void ImpactRecorder::open(Scene& s) {
+  s.bodies.requireAny(sample_, label() + ".groups", "the sample has no surface or crater");
   // The contact force and the validity monitor come from the scene.
   if (!s.overlapMonitor.published)
     throw ConfigError(label() + " records the contact validity monitor (overlap / R*): add a "

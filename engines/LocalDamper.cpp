@@ -46,6 +46,11 @@ LocalDamper::LocalDamper(Params& p)
   damps_.assign(groups.begin(), groups.end());
 }
 
+void LocalDamper::setup(Scene& s) {
+  s.bodies.requireAny(std::vector<std::uint8_t>(damps_.begin(), damps_.end()), label() + ".groups",
+                      "nothing is damped (remove local_damper from engines.list to run undamped)");
+}
+
 void LocalDamper::addForces(const Scene& s, const State& st, Vec3* f) {
   const Bodies& b = s.bodies;
   // Deterministic reduce: fixed splitting, so the power sum does not depend on the thread count.

@@ -13,6 +13,7 @@ class LocalDamper : public ForceEngine {
 public:
   explicit LocalDamper(Params& p);
   Stage forceStage() const override { return Stage::AfterForce; }
+  void setup(Scene& s) override;
   void addForces(const Scene& s, const State& st, Vec3* f) override;
   void acceptEvaluation(double weightSeconds) override {
     dissipated_ -= weightSeconds * lastPower_;

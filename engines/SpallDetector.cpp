@@ -73,6 +73,7 @@ SpallDetector::SpallDetector(Params& p)
       groups_(p.groupSet("groups", "particle", "body groups of the sample's particles")) {}
 
 void SpallDetector::open(Scene& s) {
+  s.bodies.requireAny(groups_, label() + ".groups", "no fragment can be found");
   csv_.open(s.outputDir + "/fragments.csv",
             {"step", "time", "fragments", "largest_fragment", "detached_particles",
              "free_particles", "small_clusters", "components"});

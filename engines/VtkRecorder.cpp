@@ -289,6 +289,7 @@ VtkRecorder::~VtkRecorder() {
 }
 
 void VtkRecorder::open(Scene& scene) {
+  scene.bodies.requireAny(impl_->groups, label() + ".groups", "every frame would be empty");
   impl_->root = scene.outputDir;
   std::error_code ec;
   fs::create_directories(impl_->root / dir_, ec);

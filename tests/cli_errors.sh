@@ -143,6 +143,9 @@ S() { try "spall-run: $1 (new dir)" "$2" "$run" "${@:3}" --no-progress --set run
 S "duration below one step" "run.duration" good.ini --set run.duration=1e-30
 S "duration too many steps" "run.duration" good.ini --set run.duration=1e6
 S "boundary conditions on an empty group" "boundary_conditions.groups: the scene has no body of group indenter" good.ini --set "engines.list=boundary_conditions collider rk4" --set boundary_conditions.groups=indenter
+S "damper on an empty group" "local_damper.groups: the scene has no body of group indenter, so nothing is damped" good.ini --set "engines.list=collider bond_force hertz_law local_damper rk4" --set local_damper.groups=indenter
+S "spall detector on an empty group" "spall_detector.groups: the scene has no body of group indenter" good.ini --set "engines.list=collider bond_force hertz_law rk4 spall_detector" --set spall_detector.groups=indenter
+S "vtk frames of an empty group" "vtk_recorder.groups: the scene has no body of group indenter" good.ini --set "engines.list=collider bond_force hertz_law rk4 vtk_recorder" --set vtk_recorder.groups=indenter
 S "dt above the limit" "above the critical time step estimate" good.ini --set rk4.dt=1e-9
 # Particles CSV.
 R "coincident spheres" "sphere 1 and sphere 0" p_coincident.ini
