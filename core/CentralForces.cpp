@@ -2,8 +2,6 @@
 #include "core/Parallel.hpp"
 #include <algorithm>
 #include <cstdint>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 namespace spall {
 
@@ -76,9 +74,9 @@ void CentralGather::build(const Csr& byBody, const Index* i, const Index* j) {
 void CentralGather::add(const Csr& byBody, const Index* i, const Index* j, const double* coef,
                         const Vec3* x, Vec3* f, std::size_t nBodies) const {
   const bool slots = base_.size() == nBodies;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nBodies, 1024), [&](const auto& r) {
-    gatherRange(r.begin(), r.end(), slots ? base_.data() : nullptr, slot_.data(),
-                byBody.start.data(), byBody.entry.data(), i, j, coef, x->data(), f->data());
+  parallelRanges(nBodies, [&](std::size_t begin, std::size_t end) {
+    gatherRange(begin, end, slots ? base_.data() : nullptr, slot_.data(), byBody.start.data(),
+                byBody.entry.data(), i, j, coef, x->data(), f->data());
   });
 }
 

@@ -9,8 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tuple>
 
 namespace spall {
@@ -193,10 +191,13 @@ void BondForce::addForces(const Scene& s, const State& st, Vec3* f) {
   for (auto& lb : blocks_) lb.addForces(st.x, f);
   if (general_.empty()) return;
   const double* x = st.x->data();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, general_.size(), 4096), [&](const auto& r) {
-    bondCoefficients(r.begin(), r.end(), general_.data(), x, gi_.data(), gj_.data(), gb0_.data(),
-                     s.bonds.intact.data(), gLaw_.data(), laws_.data(), coef_.data());
-  });
+  parallelRanges(
+      general_.size(),
+      [&](std::size_t begin, std::size_t end) {
+        bondCoefficients(begin, end, general_.data(), x, gi_.data(), gj_.data(), gb0_.data(),
+                         s.bonds.intact.data(), gLaw_.data(), laws_.data(), coef_.data());
+      },
+      4096);
   gatherCentralForces(byBody_, gi_.data(), gj_.data(), coef_.data(), st.x, f, s.bodies.size());
 }
 
@@ -267,10 +268,13 @@ void BondForce::step(Scene& s) {
   fractureEnergy_ = addRuptureEnergies(fractureEnergy_, all, ranges);
   const std::size_t first = s.ruptures.size();
   s.ruptures.resize(first + all.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, all.size(), 4096), [&](const auto& r) {
-    commitRuptures(r.begin(), r.end(), all.data(), b.i.data(), b.j.data(), x.data(),
-                   b.intact.data(), s.ruptures.data() + first, s.stepIndex, s.time);
-  });
+  parallelRanges(
+      all.size(),
+      [&](std::size_t begin, std::size_t end) {
+        commitRuptures(begin, end, all.data(), b.i.data(), b.j.data(), x.data(), b.intact.data(),
+                       s.ruptures.data() + first, s.stepIndex, s.time);
+      },
+      4096);
 }
 
 double BondForce::addRuptureEnergies(

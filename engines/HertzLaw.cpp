@@ -10,8 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tuple>
 
 namespace spall {
@@ -113,10 +111,13 @@ void HertzLaw::addForces(const Scene& s, const State& st, Vec3* f) {
 void HertzLaw::fillHertzCoefficients(const Scene& s, const State& st) {
   const auto& c = s.contacts;
   const double* x = st.x->data();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, c.size(), 4096), [&](const auto& r) {
-    hertzCoefficients(r.begin(), r.end(), x, c.i.data(), c.j.data(),
-                      lawOf_.empty() ? nullptr : lawOf_.data(), laws_.data(), coef_.data());
-  });
+  parallelRanges(
+      c.size(),
+      [&](std::size_t begin, std::size_t end) {
+        hertzCoefficients(begin, end, x, c.i.data(), c.j.data(),
+                          lawOf_.empty() ? nullptr : lawOf_.data(), laws_.data(), coef_.data());
+      },
+      4096);
 }
 
 void HertzLaw::indexContacts(const Scene& s) {
