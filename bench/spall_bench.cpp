@@ -21,6 +21,8 @@
 //   BM_Rk4Step       Scene::step: collider, bond_force, hertz_law, local_damper, rk4
 //   BM_VerletStep    the same list with velocity_verlet instead of rk4
 //   BM_Rk4BreakOverIntact  the two RK4 steps alternately (49^3): the ratio of their medians
+//   BM_RuptureCommit BondForce::step alone (rupture search and commit) on BM_Rk4StepBreak's block
+//                    at its committed state: the rupture cost without the force passes
 //   BM_Rk4StepBreak  the RK4 step of a block stretched isotropically so that u = 0.8 delta_face
 //                    for face bonds; with the default pair_distance reading delta grows like
 //                    sqrt(b0), so corner bonds reach 0.8 3^(1/4) = 1.05 of their delta and all
@@ -336,6 +338,34 @@ void BM_Rk4BreakOverIntact(benchmark::State& st) {
   st.counters["breaking_over_intact"] = broken / intact; // of the medians
 }
 
+// BondForce::step at the stretched block's committed state: the ruptures of BM_Rk4StepBreak's step
+// (those the positions after setup give), found and committed, without the force evaluations.
+void BM_RuptureCommit(benchmark::State& st) {
+  const int threads = static_cast<int>(st.range(1));
+  ThreadLimit limit(threads);
+  Fixture& fx = fixture(static_cast<int>(st.range(0)), Kind::Break);
+  auto& engine = fx.engine<BondForce>();
+  fx.restore();
+  engine.step(fx.scene); // untimed: first touches (see runSteps)
+  double total = 0, breaks = 0;
+  for (auto _ : st) {
+    fx.restore();
+    perf().enable();
+    const auto t0 = Clock::now();
+    engine.step(fx.scene);
+    const auto t1 = Clock::now();
+    perf().disable();
+    st.SetIterationTime(seconds(t0, t1));
+    total += seconds(t0, t1);
+    breaks += static_cast<double>(fx.scene.ruptures.size());
+  }
+  fx.restore();
+  sizeCounters(st, fx, threads);
+  st.counters["ms_per_commit"] = 1e3 * total / static_cast<double>(st.iterations());
+  st.counters["breaks_per_commit"] = breaks / static_cast<double>(st.iterations());
+  st.counters["ns_per_rupture"] = 1e9 * total / breaks;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Memory: resident set growth from building the 49^3 RK4 scene and running a few steps.
 
@@ -490,6 +520,14 @@ BENCHMARK(BM_Rk4BreakOverIntact)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2);
+BENCHMARK(BM_RuptureCommit)
+    ->ArgNames({"sites", "threads"})
+    ->Args({49, 1})
+    ->Args({49, 2})
+    ->UseManualTime()
+    ->Repetitions(3)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
 BENCHMARK(BM_VerletStep)->Apply(million)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Rk4Step)->Apply(million)->Unit(benchmark::kMillisecond);
 

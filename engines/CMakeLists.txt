@@ -20,6 +20,7 @@ add_library(spall_engines OBJECT
   OliverPharrAnalysis.cpp
   PhRecorder.cpp
   Rk4Integrator.cpp
+  RuptureLimit.cpp
   RuptureLog.cpp
   SpallDetector.cpp
   VelocityVerlet.cpp

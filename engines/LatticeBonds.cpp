@@ -2,6 +2,7 @@
 #include "core/Parallel.hpp"
 #include "core/Scene.hpp"
 #include "core/VectorClones.hpp"
+#include "engines/RuptureLimit.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -111,42 +112,97 @@ sumBonds(int n, const double* __restrict x, const double* __restrict y, const do
 }
 
 // Whether an intact bond from site i to site i + offset, i in [0, n), is past its rupture stretch
-// (BondForce::step's criterion, the same u as bondCoefficients). An OR over 64-bit lanes of
-// double comparisons (in this form; not with the bit as an integer): g++ 12 vectorises it for AVX2
-// and AVX-512, not for SSE2 (-fopt-info-vec-missed: "no vectype").
+// (BondForce::step's criterion u > delta, as s > held: engines/RuptureLimit.hpp). An OR over 64-bit
+// lanes of double comparisons (in this form; not with the bit as an integer): g++ 12 vectorises it
+// for AVX2 and AVX-512, not for SSE2 (-fopt-info-vec-missed: "no vectype").
 [[gnu::noinline, SPALL_VECTOR_CLONES]] bool
 pastDelta(int n, const double* __restrict x, const double* __restrict y, const double* __restrict z,
-          std::ptrdiff_t offset, const std::uint16_t* __restrict bits, int d, double delta,
-          double b0) {
+          std::ptrdiff_t offset, const std::uint16_t* __restrict bits, int d, double held) {
   std::uint64_t past = 0;
   for (int i = 0; i < n; ++i) {
-    const double len = bondLength(x[i + offset] - x[i], y[i + offset] - y[i], z[i + offset] - z[i]);
+    const double dx = x[i + offset] - x[i], dy = y[i + offset] - y[i], dz = z[i + offset] - z[i];
     const double bit = static_cast<double>((bits[i] >> d) & 1u);
-    past |= bit * (len - b0) > bit * delta; // intact: u > delta; broken: 0 > 0 (or NaN), false
+    past |= bit * (dx * dx + dy * dy + dz * dz) > bit * held; // broken: 0 > 0 (or NaN), false
   }
   return past != 0;
 }
 
-// past[i] |= bit d where the intact bond from site i to site i + offset, i in [0, n), is past its
-// rupture stretch: pastDelta's comparison per site, so the commit finds the same bonds.
+// past[i] = the directions d whose intact bond from site i to site i + offset[d], i in [0, n), is
+// past its rupture stretch: pastDelta's comparison, so the commit finds the same bonds (a broken
+// bond's comparison is masked off by its bit instead of multiplied away). Blocks of 8 sites keep
+// their mask in a register over the 13 directions (as sumBonds): one pass per direction converted
+// each direction's 64-bit comparison lanes to 16 bits and merged them into past.
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
 markPastDelta(int n, const double* __restrict x, const double* __restrict y,
-              const double* __restrict z, std::ptrdiff_t offset,
-              const std::uint16_t* __restrict bits, int d, double delta, double b0,
+              const double* __restrict z, const std::ptrdiff_t* __restrict offset,
+              const double* __restrict held, const std::uint16_t* __restrict bits,
               std::uint16_t* __restrict past) {
-  for (int i = 0; i < n; ++i) {
-    const double len = bondLength(x[i + offset] - x[i], y[i + offset] - y[i], z[i + offset] - z[i]);
-    const double bit = static_cast<double>((bits[i] >> d) & 1u);
-    past[i] |= static_cast<std::uint16_t>((bit * (len - b0) > bit * delta) << d);
+  using Mask = std::int64_t __attribute__((vector_size(64)));
+  int i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    Lanes xi, yi, zi, xj, yj, zj;
+    load(xi, x + i), load(yi, y + i), load(zi, z + i);
+    Mask m = {};
+    for (int d = 0; d < LatticeBonds::kForward; ++d) {
+      const std::ptrdiff_t o = offset[d] + i;
+      const Lanes dx = load(xj, x + o) - xi, dy = load(yj, y + o) - yi, dz = load(zj, z + o) - zi;
+      m |= (dx * dx + dy * dy + dz * dz > held[d]) & (std::int64_t{1} << d);
+    }
+    for (int l = 0; l < kLanes; ++l) past[i + l] = static_cast<std::uint16_t>(m[l] & bits[i + l]);
+  }
+  for (; i < n; ++i) {
+    unsigned m = 0;
+    for (int d = 0; d < LatticeBonds::kForward; ++d) {
+      const std::ptrdiff_t o = offset[d] + i;
+      const double dx = x[o] - x[i], dy = y[o] - y[i], dz = z[o] - z[i];
+      m |= static_cast<unsigned>(dx * dx + dy * dy + dz * dz > held[d]) << d;
+    }
+    past[i] = static_cast<std::uint16_t>(m & bits[i]);
   }
 }
-// The number of bits set in a 13-bit mask, inline: std::popcount is a libgcc call without -mpopcnt
-// (1.3 % of the breaking RK4 step).
-inline std::uint32_t bitCount(std::uint32_t v) {
-  v = v - ((v >> 1) & 0x5555u);
-  v = (v & 0x3333u) + ((v >> 2) & 0x3333u);
-  v = (v + (v >> 4)) & 0x0f0fu;
-  return (v + (v >> 8)) & 0x1fu;
+
+// The number of bits set in each past[i], i in [0, n), summed (integer lanes: vectorised).
+[[gnu::noinline, SPALL_VECTOR_CLONES]] std::uint32_t
+countBits(int n, const std::uint16_t* __restrict past) {
+  std::uint32_t count = 0;
+  for (int i = 0; i < n; ++i) {
+    std::uint32_t v = past[i];
+    v = v - ((v >> 1) & 0x5555u);
+    v = (v & 0x3333u) + ((v >> 2) & 0x3333u);
+    v = (v + (v >> 4)) & 0x0f0fu;
+    count += (v + (v >> 8)) & 0x1fu;
+  }
+  return count;
+}
+
+// For the bodies q in [q0, q1) at sites site[q] (past bits past[site - s0]): writes the indices
+// of their past-delta bonds, ascending, to out (room up to end) and clears them in intact; returns
+// the end of what it wrote. A body's forward bonds are consecutive from firstBond + bondStart[q],
+// in direction order. Where there is room, each direction's index is stored and kept by advancing
+// out by its bit (no branch on how many of a body's bonds break, which mispredicted about once
+// per body in a mass rupture).
+[[gnu::noinline]] std::uint32_t*
+listPastDelta(std::uint32_t q0, std::uint32_t q1, const std::uint32_t* __restrict site,
+              const std::uint32_t* __restrict bondStart, const std::uint16_t* __restrict built,
+              const std::uint16_t* __restrict past, std::ptrdiff_t s0, std::uint32_t firstBond,
+              std::uint16_t* __restrict intact, std::uint32_t* __restrict out,
+              const std::uint32_t* end) {
+  for (std::uint32_t q = q0; q < q1; ++q) {
+    const std::ptrdiff_t p = site[q];
+    const unsigned m = past[p - s0], b = built[p];
+    if (!m) continue;
+    intact[p] &= static_cast<std::uint16_t>(~m);
+    std::uint32_t k = firstBond + bondStart[q];
+    const bool room = end - out >= LatticeBonds::kForward;
+    for (int d = 0; d < LatticeBonds::kForward; ++d) {
+      if (room)
+        *out = k, out += (m >> d) & 1u;
+      else if ((m >> d) & 1u)
+        *out++ = k;
+      k += (b >> d) & 1u;
+    }
+  }
+  return out;
 }
 } // namespace
 
@@ -209,6 +265,7 @@ bool LatticeBonds::setup(const Scene& s, const BondLattice& block,
   // one, delta = 0, gives 0 x sin(inf x 0) = NaN, which the zero intact bits do not clear.
   for (d = 0; d < kForward; ++d)
     law_[d] = lawIndex[d] >= 0 ? laws[static_cast<std::size_t>(lawIndex[d])] : BondLaw{0, 1, 0};
+  for (d = 0; d < kForward; ++d) held_[d] = heldSquaredLength(b0_[d], law_[d].delta);
   rowStart_.assign(static_cast<std::size_t>(ny) * nz + 1, 0);
   for (std::size_t q = 0; q < np; ++q)
     ++rowStart_[static_cast<std::size_t>(bd.id[firstBody_ + static_cast<Index>(q)] -
@@ -262,42 +319,45 @@ bool LatticeBonds::anyPastDelta(const Vec3* x) {
       [&](std::size_t iz) {
         const std::ptrdiff_t s0 = static_cast<std::ptrdiff_t>(iz + 1) * plane_ + firstSite;
         for (int d = 0; d < kForward && !past[iz]; ++d)
-          past[iz] =
-              pastDelta(static_cast<int>(planeSites), xs_.data() + s0, ys_.data() + s0,
-                        zs_.data() + s0, offset_[d], intact_.data() + s0, d, law_[d].delta, b0_[d]);
+          past[iz] = pastDelta(static_cast<int>(planeSites), xs_.data() + s0, ys_.data() + s0,
+                               zs_.data() + s0, offset_[d], intact_.data() + s0, d, held_[d]);
       },
       4);
   return std::find(past.begin(), past.end(), 1) != past.end();
 }
 
 void LatticeBonds::breakPastDelta(std::vector<std::uint32_t>& broken) {
-  // Per plane: the past-delta bits of its sites in one vectorised pass per direction, then its
-  // bodies in body order (a body's forward bonds are consecutive, in direction order).
+  // Per plane the past-delta bits of its sites, one vectorised pass per direction, and their count;
+  // then each plane lists its bonds at its own place in broken (bodies in body order).
   const auto [nx, ny, nz] = cells_;
   const std::ptrdiff_t firstSite = row_ + 1, planeSites = row_ * (ny - 1) + nx;
-  std::vector<std::vector<std::uint32_t>> found(static_cast<std::size_t>(nz));
+  std::vector<std::uint16_t> past(static_cast<std::size_t>(nz * planeSites));
+  std::vector<std::size_t> at(static_cast<std::size_t>(nz) + 1, 0); // each plane's first, in broken
   parallelFor(
-      found.size(),
+      static_cast<std::size_t>(nz),
       [&](std::size_t iz) {
         const std::ptrdiff_t s0 = static_cast<std::ptrdiff_t>(iz + 1) * plane_ + firstSite;
-        std::vector<std::uint16_t> past(static_cast<std::size_t>(planeSites), 0);
-        for (int d = 0; d < kForward; ++d)
-          markPastDelta(static_cast<int>(planeSites), xs_.data() + s0, ys_.data() + s0,
-                        zs_.data() + s0, offset_[d], intact_.data() + s0, d, law_[d].delta, b0_[d],
-                        past.data());
-        const std::size_t rows = static_cast<std::size_t>(ny) * iz;
-        for (auto q = rowStart_[rows]; q < rowStart_[rows + static_cast<std::size_t>(ny)]; ++q) {
-          const std::ptrdiff_t p = site_[q];
-          unsigned m = past[static_cast<std::size_t>(p - s0)];
-          if (!m) continue;
-          intact_[p] &= static_cast<std::uint16_t>(~m);
-          const std::uint32_t k = static_cast<std::uint32_t>(firstBond_ + bondStart_[q]);
-          for (; m; m &= m - 1) // bond of direction d: the built ones before it come first
-            found[iz].push_back(k + bitCount(built_[p] & ((m & -m) - 1u)));
-        }
+        std::uint16_t* bits = past.data() + static_cast<std::ptrdiff_t>(iz) * planeSites;
+        markPastDelta(static_cast<int>(planeSites), xs_.data() + s0, ys_.data() + s0,
+                      zs_.data() + s0, offset_.data(), held_.data(), intact_.data() + s0, bits);
+        at[iz + 1] = countBits(static_cast<int>(planeSites), bits);
       },
       1);
-  for (const auto& list : found) broken.insert(broken.end(), list.begin(), list.end());
+  at[0] = broken.size();
+  std::partial_sum(at.begin(), at.end(), at.begin());
+  broken.resize(at.back());
+  parallelFor(
+      static_cast<std::size_t>(nz),
+      [&](std::size_t iz) {
+        const std::ptrdiff_t s0 = static_cast<std::ptrdiff_t>(iz + 1) * plane_ + firstSite;
+        const std::size_t rows = static_cast<std::size_t>(ny) * iz;
+        listPastDelta(rowStart_[rows], rowStart_[rows + static_cast<std::size_t>(ny)], site_.data(),
+                      bondStart_.data(), built_.data(),
+                      past.data() + static_cast<std::ptrdiff_t>(iz) * planeSites, s0,
+                      static_cast<std::uint32_t>(firstBond_), intact_.data(),
+                      broken.data() + at[iz], broken.data() + at[iz + 1]);
+      },
+      1);
 }
 
 void LatticeBonds::addForces(const Vec3* x, Vec3* f) {

@@ -46,6 +46,7 @@ private:
   std::array<std::ptrdiff_t, kForward> offset_{}, dz_{}; // forward neighbour: site offset, dz
   std::array<BondLaw, kForward> law_{};
   std::array<double, kForward> b0_{};
+  std::array<double, kForward> held_{}; // largest squared length that holds (RuptureLimit.hpp)
   Index firstBody_ = 0;
   std::size_t firstBond_ = 0, bondCount_ = 0;
   std::vector<std::uint32_t> site_;      // padded site of each body of the block
