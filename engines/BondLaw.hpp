@@ -10,6 +10,7 @@
 //   delta_literal: delta = lambda given, sigma* = pi gamma / (2 delta) (eq. 4.10); eq. 4.9 then
 //     does not hold (k0 = A_B sigma* pi / delta is not A_B E / b0).
 #include "core/Material.hpp"
+#include "core/VectorClones.hpp"
 #include <algorithm>
 #include <cmath>
 
@@ -43,14 +44,12 @@ struct BondLaw {
   double delta;  // rupture stretch [m]
   double k0;     // initial / compression stiffness [N/m]
   // Signed magnitude along i->j (> 0 attracts). Whether a bond is stretched or compressed is a
-  // coin flip per bond, so the branches are blended with 0/1 weights (exact: 1 x = x, 0 x = 0):
-  // g++ turns `?:` on doubles into jumps, and their mispredictions dominated the bond loop.
+  // coin flip per bond, so the branches are bit selects (core/VectorClones.hpp), not jumps: g++
+  // turns `?:` on doubles into jumps, and their mispredictions dominated the bond loop. The sine is
+  // evaluated for every u and kept only for 0 <= u <= delta, so its argument needs no clamp.
   double force(double u) const {
-    const double tension =
-        aSigma * sinZeroToPi(3.141592653589793 / delta * std::clamp(u, 0.0, delta));
-    const double stretched = u >= 0, holds = u <= delta; // eq. 4.14: past delta, no force
-    return stretched * holds * tension +
-           (1 - stretched) * (k0 * u); // compression (docs/model.md §3)
+    const double tension = aSigma * sinZeroToPi(3.141592653589793 / delta * u);
+    return blend(u < 0, k0 * u, blend(u <= delta, tension, 0.0)); // eq. 4.14: past delta, no force
   }
   double energy(double u) const;                                                  // stored energy
   double ruptureEnergy() const { return 2 * aSigma * delta / 3.141592653589793; } // eq. 4.10

@@ -1,8 +1,10 @@
 // The bond law of docs/model.md §3 (thesis eqs. 4.10-4.14), checked against its closed-form values.
 #include "TestScene.hpp"
 #include "engines/BondForce.hpp"
+#include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numbers>
 #include <regex>
@@ -140,6 +142,19 @@ TEST_CASE("the bond law's inlined sine matches std::sin on [0, pi]") {
   INFO("max abs difference " << worst);
   CHECK(worst < 4e-16);
   CHECK(sinZeroToPi(0) == 0.0);
+}
+
+TEST_CASE("the bond law is k0 u in compression, the sine in tension, 0 past delta at any stretch") {
+  const BondLaw l = makeBondLaw(116e-9 * 116e-9, 200e9, 1.4, 116e-9);
+  for (const double u : {-116e-9, -1e-12, -1e-300, 0.0}) CHECK(l.force(u) == l.k0 * u);
+  for (const double q : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    const double u = q * l.delta;
+    CHECK(l.force(u) == l.aSigma * sinZeroToPi(pi / l.delta * u));
+  }
+  // The sine is evaluated unclamped; far past delta (a site without a body: 1e100) it overflows
+  // to inf or NaN, which the select drops.
+  for (const double u : {std::nextafter(l.delta, 1.0), 2 * l.delta, 1e-3, 1e100, 1e300})
+    CHECK(std::bit_cast<std::uint64_t>(l.force(u)) == 0u); // +0
 }
 
 TEST_CASE("bond force at u = delta/2 is A_B sigma*, zero past delta and after rupture") {
