@@ -280,6 +280,19 @@ def test_bad():
         good = rc == 1 and len(lines) == 1 and text in lines[0] and not os.path.exists(out)
         print(("ok  " if good else "FAIL"), f"{name}: rc={rc}: {se.strip()}")
         ok &= good
+    # Bad options to a good sweep file: the same, before any run.
+    out = os.path.join(d, "good_out")
+    ini = sweep_file(os.path.join(d, "good.ini"), out)
+    options = [(["--jobs", "0"], "--jobs: '0' is not auto or a whole number from 1 to 4096"),
+               (["--jobs", "4097"], "--jobs: '4097'"), (["--jobs", "2x"], "--jobs: '2x'"),
+               (["--threads", "0"], "--threads: '0' is not a whole number from 1 to 4096"),
+               (["--threads", "100000"], "--threads: '100000'")]
+    for args, text in options:
+        rc, so, se = run([SWEEP, ini] + args)
+        lines = se.strip().splitlines()
+        good = rc == 1 and len(lines) == 1 and text in lines[0] and not os.path.exists(out)
+        print(("ok  " if good else "FAIL"), f"{' '.join(args)}: rc={rc}: {se.strip()}")
+        ok &= good
     if not ok:
         sys.exit(1)
 

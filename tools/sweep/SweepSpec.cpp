@@ -175,9 +175,9 @@ Sweep readSweep(const std::string& path, const std::string& selfExe) {
   if (!cfg.has("sweep.output"))
     throw ConfigError(path + ": sweep.output: required value missing (output directory)");
   s.output = cfg.text("sweep.output", "", "output directory");
-  s.threads =
-      static_cast<int>(cfg.integer("sweep.threads", 1, Range::closed(1, 4096), "threads per run"));
-  const auto jobs = cfg.realOrAuto("sweep.jobs", Range::closed(1, 4096),
+  s.threads = static_cast<int>(
+      cfg.integer("sweep.threads", 1, Range::closed(1, kMaxCount), "threads per run"));
+  const auto jobs = cfg.realOrAuto("sweep.jobs", Range::closed(1, kMaxCount),
                                    "concurrent runs on one machine (auto: cores / threads)");
   s.jobs = jobs ? static_cast<int>(*jobs) : 0;
 

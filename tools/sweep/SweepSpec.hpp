@@ -31,6 +31,8 @@ struct RunSpec {
   std::vector<std::string> values; // one per axis, in Sweep::axes order
 };
 
+inline constexpr int kMaxCount = 4096; // most threads per run, most runs at a time
+
 struct Sweep {
   std::string file;           // the sweep file as given
   std::string executable;     // resolved path of the scene executable

@@ -7,6 +7,7 @@
 #include "cli/Options.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -22,7 +23,7 @@ using namespace spall::sweep;
 
 namespace {
 
-const char* kUsage = "spall-sweep sweep.ini [--jobs N] [--threads T] [--list] [--tables] "
+const char* kUsage = "spall-sweep sweep.ini [--jobs N|auto] [--threads T] [--list] [--tables] "
                      "[--no-progress]\n"
                      "       mpirun -np N spall-sweep sweep.ini\n"
                      "Runs every permutation of the sweep file's axes, each in its own directory "
@@ -45,6 +46,20 @@ int runLocal(const Sweep& s, int jobs, bool progress) {
   return finishSweep(s, c);
 }
 
+// --jobs and --threads take what sweep.jobs and sweep.threads take: 1..kMaxCount, jobs also
+// auto (returned as 0); `current` (the sweep file's value) if the option is not given.
+int countOption(const po::variables_map& vm, const std::string& name, int current, bool canAuto) {
+  if (!vm.count(name)) return current;
+  const auto& v = vm[name].as<std::string>();
+  if (canAuto && v == "auto") return 0;
+  int n = 0;
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+  if (ec != std::errc{} || end != v.data() + v.size() || n < 1 || n > kMaxCount)
+    throw ConfigError("--" + name + ": '" + v + "' is not " + (canAuto ? "auto or " : "") +
+                      "a whole number from 1 to " + std::to_string(kMaxCount));
+  return n;
+}
+
 std::string selfPath(const char* argv0) {
   std::error_code ec;
   const auto p = fs::read_symlink("/proc/self/exe", ec);
@@ -53,9 +68,9 @@ std::string selfPath(const char* argv0) {
 
 int run(int argc, char** argv) {
   po::options_description opts("options");
-  opts.add_options()("help,h", "this help")("jobs", po::value<int>(),
-                                            "concurrent runs on this machine (sweep.jobs)")(
-      "threads", po::value<int>(), "threads per run (sweep.threads)")(
+  opts.add_options()("help,h", "this help")(
+      "jobs", po::value<std::string>(), "concurrent runs on this machine, or auto (sweep.jobs)")(
+      "threads", po::value<std::string>(), "threads per run (sweep.threads)")(
       "list", "list the runs and whether they are finished, run nothing")(
       "tables", "write the tables of the runs finished so far, run nothing")("no-progress",
                                                                              "no progress line");
@@ -69,10 +84,8 @@ int run(int argc, char** argv) {
   if (files.size() > 1)
     throw ConfigError("more than one sweep file ('" + files[0] + "', '" + files[1] + "')");
   Sweep s = readSweep(files[0], selfPath(argv[0]));
-  if (vm.count("threads")) {
-    s.threads = vm["threads"].as<int>();
-    if (s.threads < 1) throw ConfigError("--threads must be at least 1");
-  }
+  s.threads = countOption(vm, "threads", s.threads, false);
+  const int jobsGiven = countOption(vm, "jobs", s.jobs, true);
   const bool progress = !vm.count("no-progress");
   if (vm.count("list")) {
     for (const auto& r : s.runs)
@@ -85,9 +98,7 @@ int run(int argc, char** argv) {
   }
   if (launchedByMpi()) return runMpi(argc, argv, s, progress);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  int jobs = vm.count("jobs") ? vm["jobs"].as<int>() : s.jobs;
-  if (jobs == 0) jobs = std::max(1, cores / s.threads);
-  if (jobs < 1) throw ConfigError("--jobs must be at least 1");
+  const int jobs = jobsGiven ? jobsGiven : std::max(1, cores / s.threads);
   if (jobs * s.threads > cores)
     std::fprintf(stderr, "spall-sweep: note: %d runs x %d threads exceed the %d cores\n", jobs,
                  s.threads, cores);
