@@ -11,8 +11,11 @@ po::variables_map parse(int argc, char** argv, const po::options_description& op
   po::positional_options_description pos;
   pos.add(positional.c_str(), -1);
   po::variables_map vm;
+  // No guessing: Boost would take a prefix ('--over', '--thread') for the option it starts.
+  const int style = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
   try {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).style(style).run(),
+              vm);
     po::notify(vm);
   } catch (const po::error& e) {
     throw ConfigError(std::string(e.what()) + " (see --help)");

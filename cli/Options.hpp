@@ -13,7 +13,8 @@ namespace po = boost::program_options;
 
 // Parses argv against `options`; arguments that are not options are collected, in order, under
 // the name `positional` (read them as std::vector<std::string>). Throws ConfigError ("... (see
-// --help)") for an unknown option, a missing or malformed value.
+// --help)") for an unknown option (an abbreviation too: options are given in full), a missing or
+// malformed value.
 po::variables_map parse(int argc, char** argv, const po::options_description& options,
                         const std::string& positional);
 

@@ -114,6 +114,7 @@ R "line without =" "expected 'key = value'" noeq.ini
 R "--set without a section" "expected section.key=value" good.ini --set steps=3
 R "--set with an empty key" "expected section.key=value" good.ini --set lattice.=3
 R "bad option" "frobnicate" good.ini --frobnicate
+R "abbreviated option" "unrecognised option '--thread'" good.ini --thread 2
 R "missing plugin" "cannot load plugin '/nonexistent.so'" good.ini --plugin /nonexistent.so
 R "no bodies" "the scene has no bodies" nobodies.ini
 R "empty engine list" "engines.list is empty" noengines.ini
@@ -181,6 +182,7 @@ N "fit fraction" "analysis.fit_fraction" --set analysis.fit_fraction=2
 N "area choice" "analysis.area" --set analysis.area=round
 N "zero indenter direction" "sphere.indenter.direction" --set "sphere.indenter.direction=0 0 0"
 N "negative load" "indenter_load.p_max" --set indenter_load.p_max=-1
+N "abbreviated --overwrite" "unrecognised option '--over'" --over
 N "retired engine's key" "engine 'indenter_controller' was split by job" --set indenter_controller.hold_time=1
 N "indenter larger than the box" "sphere.indenter.radius" --set sphere.indenter.radius=1e-5
 # A valid scene into a finished run: refused unless --overwrite.
@@ -207,6 +209,7 @@ A "control bytes in the header" "in the header '?[2Jt,l,d0000" control_ph.csv --
 A "bad number" "--theta" nano/ph.csv --theta abc
 A "bad area" "--area" nano/ph.csv --area round
 A "unknown option" "unrecognised option '--frobnicate'" nano/ph.csv --frobnicate
+A "abbreviated option" "unrecognised option '--fit'" nano/ph.csv --fit 0.5
 A "two files" "more than one input file" nano/ph.csv nano/ph.csv
 A "no file" "no input file" --json
 

@@ -286,7 +286,8 @@ def test_bad():
     options = [(["--jobs", "0"], "--jobs: '0' is not auto or a whole number from 1 to 4096"),
                (["--jobs", "4097"], "--jobs: '4097'"), (["--jobs", "2x"], "--jobs: '2x'"),
                (["--threads", "0"], "--threads: '0' is not a whole number from 1 to 4096"),
-               (["--threads", "100000"], "--threads: '100000'")]
+               (["--threads", "100000"], "--threads: '100000'"),
+               (["--job", "2"], "unrecognised option '--job'")]
     for args, text in options:
         rc, so, se = run([SWEEP, ini] + args)
         lines = se.strip().splitlines()
