@@ -104,7 +104,10 @@ ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
   if (!std::getline(in, line)) throw ConfigError(spec.path + ": empty file (expected a header)");
   const auto header = splitCsv(line);
   std::map<std::string, std::size_t> col;
-  for (std::size_t k = 0; k < header.size(); ++k) col[header[k]] = k;
+  for (std::size_t k = 0; k < header.size(); ++k) // a repeated column would be read from one copy
+    if (!col.emplace(header[k], k).second && !header[k].empty())
+      throw ConfigError(spec.path + ":1: column '" + header[k] +
+                        "' appears more than once in the header");
   const char* names[] = {"x", "y", "z", "vx", "vy", "vz", "radius", "material", "fixed"};
   for (const char* n : names)
     if (!col.count(n))
