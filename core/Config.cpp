@@ -290,6 +290,17 @@ std::vector<std::uint8_t> Config::groupSet(const std::string& key, const std::st
   return in;
 }
 
+std::vector<std::uint8_t> Params::sampleGroupSet(const std::string& k, const std::string& def,
+                                                 const std::string& doc) {
+  auto in = groupSet(k, def, doc);
+  const BodyGroups& g = groups();
+  for (std::size_t n = 0; n < in.size(); ++n)
+    if (in[n] && g.isTool(static_cast<GroupId>(n)))
+      fail(k, "selects the tool group '" + g.name(static_cast<GroupId>(n)) +
+                  "' (groups.tools); the sample is made of groups.particles: name those");
+  return in;
+}
+
 const BodyGroups& Params::groups() const {
   static const BodyGroups defaults;
   return groups_ ? *groups_ : defaults;

@@ -148,6 +148,10 @@ public:
                                      const std::string& doc) {
     return c_.groupSet(key(k), def, groups(), doc);
   }
+  // groupSet for a selection of the sample (fragments, a crater's surface): a tool group, named
+  // or through "all", is refused.
+  std::vector<std::uint8_t> sampleGroupSet(const std::string& k, const std::string& def,
+                                           const std::string& doc);
   [[noreturn]] void fail(const std::string& k, const std::string& what) const {
     c_.fail(key(k), what);
   }

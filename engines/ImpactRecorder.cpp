@@ -14,8 +14,9 @@ ImpactRecorder::ImpactRecorder(Params& p)
     : PeriodicRecorder(p, 100, "rows of impact.csv (peaks are tracked every step)"),
       projectileGroup_(
           p.group("projectile", "projectile", "body group of the projectile (one body)")),
-      sample_(p.groupSet("groups", "particle",
-                         "body groups of the sample (its surface, kinetic energy and crater)")) {}
+      sample_(
+          p.sampleGroupSet("groups", "particle",
+                           "body groups of the sample (its surface, kinetic energy and crater)")) {}
 
 bool ImpactRecorder::isSample(const Scene& s, std::size_t k) const {
   return sample_[s.bodies.group[k]] != 0;

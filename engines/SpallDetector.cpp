@@ -70,7 +70,7 @@ SpallDetector::SpallDetector(Params& p)
           "min_size", 2, Range::closed(2, 1e9),
           "smallest particle count of a listed fragment; smaller detached clusters are only "
           "counted (single particles separately)"))),
-      groups_(p.groupSet("groups", "particle", "body groups of the sample's particles")) {}
+      groups_(p.sampleGroupSet("groups", "particle", "body groups of the sample's particles")) {}
 
 void SpallDetector::open(Scene& s) {
   s.bodies.requireAny(groups_, label() + ".groups", "no fragment can be found");

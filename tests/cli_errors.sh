@@ -146,7 +146,7 @@ S "duration below one step" "run.duration" good.ini --set run.duration=1e-30
 S "duration too many steps" "run.duration" good.ini --set run.duration=1e6
 S "boundary conditions on an empty group" "boundary_conditions.groups: the scene has no body of group indenter" good.ini --set "engines.list=boundary_conditions collider rk4" --set boundary_conditions.groups=indenter
 S "damper on an empty group" "local_damper.groups: the scene has no body of group indenter, so nothing is damped" good.ini --set "engines.list=collider bond_force hertz_law local_damper rk4" --set local_damper.groups=indenter
-S "spall detector on an empty group" "spall_detector.groups: the scene has no body of group indenter" good.ini --set "engines.list=collider bond_force hertz_law rk4 spall_detector" --set spall_detector.groups=indenter
+S "spall detector on an empty group" "spall_detector.groups: the scene has no body of group coating" good.ini --set "engines.list=collider bond_force hertz_law rk4 spall_detector" --set "groups.particles=particle coating" --set spall_detector.groups=coating
 S "vtk frames of an empty group" "vtk_recorder.groups: the scene has no body of group indenter" good.ini --set "engines.list=collider bond_force hertz_law rk4 vtk_recorder" --set vtk_recorder.groups=indenter
 S "dt above the limit" "above the critical time step estimate" good.ini --set rk4.dt=1e-9
 # Particles CSV.
@@ -180,6 +180,8 @@ I "projectile larger than the box" "impact.radius" --set impact.radius=1e-3
 I "projectile given directly" "derived from [projectile]" --set sphere.projectile.radius=1e-7
 try "spall-impact: unknown preset" "unknown preset 'nope'" "$impact" --preset nope --no-progress
 I "projectile material undefined" "impact.material" --set impact.material=9
+I "tool group in the fragments' groups" "spall_detector.groups: selects the tool group 'projectile' (groups.tools)" --set "spall_detector.groups=particle projectile"
+I "all in the crater's groups" "impact_recorder.groups: selects the tool group 'indenter' (groups.tools)" --set impact_recorder.groups=all
 N "fit fraction" "analysis.fit_fraction" --set analysis.fit_fraction=2
 N "area choice" "analysis.area" --set analysis.area=round
 N "zero indenter direction" "sphere.indenter.direction" --set "sphere.indenter.direction=0 0 0"
