@@ -149,6 +149,7 @@ S "damper on an empty group" "local_damper.groups: the scene has no body of grou
 S "spall detector on an empty group" "spall_detector.groups: the scene has no body of group coating" good.ini --set "engines.list=collider bond_force hertz_law rk4 spall_detector" --set "groups.particles=particle coating" --set spall_detector.groups=coating
 S "vtk frames of an empty group" "vtk_recorder.groups: the scene has no body of group indenter" good.ini --set "engines.list=collider bond_force hertz_law rk4 vtk_recorder" --set vtk_recorder.groups=indenter
 S "dt above the limit" "above the critical time step estimate" good.ini --set rk4.dt=1e-9
+S "stiffness past the doubles" "rk4: the critical time step estimate is 0 s" good.ini --set material.0.E=1e308
 # Particles CSV.
 R "coincident spheres" "sphere 1 and sphere 0" p_coincident.ini
 R "nearly coincident spheres" "closer than 0.5 times the smaller radius" p_near.ini
