@@ -13,18 +13,18 @@ constexpr int kPairBits = 15;
 constexpr std::uint32_t kPairMask = (std::uint32_t{1} << kPairBits) - 1;
 constexpr std::int64_t kOffsetMax = (std::int64_t{1} << (31 - kPairBits)) - 1;
 
-// The gather of bodies [begin, end) over restrict pointers (x, f: flat positions and forces), out
-// of line so that the restricts hold. base, slot: CentralGather's, or null (every body over the
-// CSR).
-[[gnu::noinline]] void gatherRange(std::size_t begin, std::size_t end,
-                                   const std::uint32_t* __restrict base,
-                                   const std::uint32_t* __restrict slot,
-                                   const std::uint32_t* __restrict start,
-                                   const std::uint32_t* __restrict entry, const Index* __restrict i,
-                                   const Index* __restrict j, const double* __restrict coef,
-                                   const double* __restrict x, double* __restrict f) {
+// The gather of bodies n = k, k in [begin, end), or n = bodies[k] (with the CSR by k), over
+// restrict pointers (x, f: flat positions and forces), out of line so that the restricts hold.
+// base, slot: CentralGather's, or null (every body over the CSR).
+[[gnu::noinline]] void
+gatherRange(std::size_t begin, std::size_t end, const Index* __restrict bodies,
+            const std::uint32_t* __restrict base, const std::uint32_t* __restrict slot,
+            const std::uint32_t* __restrict start, const std::uint32_t* __restrict entry,
+            const Index* __restrict i, const Index* __restrict j, const double* __restrict coef,
+            const double* __restrict x, double* __restrict f) {
   constexpr std::uint32_t kSlots = CentralGather::kSlots;
-  for (std::size_t n = begin; n < end; ++n) {
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::size_t n = bodies ? static_cast<std::size_t>(bodies[k]) : k;
     const double xn = x[3 * n], yn = x[3 * n + 1], zn = x[3 * n + 2];
     double sx = 0, sy = 0, sz = 0;
     auto add = [&](double c, const double* xo) {
@@ -40,7 +40,7 @@ constexpr std::int64_t kOffsetMax = (std::int64_t{1} << (31 - kPairBits)) - 1;
         add(cn[v & kPairMask], xo + o);
       }
     } else {
-      for (auto e = start[n]; e < start[n + 1]; ++e) {
+      for (auto e = start[k]; e < start[k + 1]; ++e) {
         const auto p = Csr::interaction(entry[e]);
         add(coef[p], x + 3 * static_cast<std::size_t>(i[p] ^ j[p] ^ static_cast<Index>(n)));
       }
@@ -75,8 +75,29 @@ void CentralGather::add(const Csr& byBody, const Index* i, const Index* j, const
                         const Vec3* x, Vec3* f, std::size_t nBodies) const {
   const bool slots = base_.size() == nBodies;
   parallelRanges(nBodies, [&](std::size_t begin, std::size_t end) {
-    gatherRange(begin, end, slots ? base_.data() : nullptr, slot_.data(), byBody.start.data(),
-                byBody.entry.data(), i, j, coef, x->data(), f->data());
+    gatherRange(begin, end, nullptr, slots ? base_.data() : nullptr, slot_.data(),
+                byBody.start.data(), byBody.entry.data(), i, j, coef, x->data(), f->data());
+  });
+}
+
+void SparseGather::build(std::size_t nBodies, const std::vector<Index>& i,
+                         const std::vector<Index>& j) {
+  Csr all;
+  all.build(nBodies, i, j);
+  bodies_.clear(), byBody_.start.assign(1, 0);
+  for (std::size_t n = 0; n < nBodies; ++n)
+    if (all.start[n + 1] > all.start[n]) {
+      bodies_.push_back(static_cast<Index>(n));
+      byBody_.start.push_back(all.start[n + 1]);
+    }
+  byBody_.entry = std::move(all.entry);
+}
+
+void SparseGather::add(const Index* i, const Index* j, const double* coef, const Vec3* x,
+                       Vec3* f) const {
+  parallelRanges(bodies_.size(), [&](std::size_t begin, std::size_t end) {
+    gatherRange(begin, end, bodies_.data(), nullptr, nullptr, byBody_.start.data(),
+                byBody_.entry.data(), i, j, coef, x->data(), f->data());
   });
 }
 

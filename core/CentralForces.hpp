@@ -33,6 +33,24 @@ private:
   std::vector<std::uint32_t> slot_; // kSlots per body: pair - base, 3 (other - body)
 };
 
+// The same sums for a pair list that few of the bodies have a pair in (HertzLaw's pairs that the
+// lattice bond pass does not take): over the CSR of only those bodies, so there is neither an
+// array nor a loop over every body.
+class SparseGather {
+public:
+  // For the pair list (i, j) over nBodies bodies; call again whenever it changes.
+  void build(std::size_t nBodies, const std::vector<Index>& i, const std::vector<Index>& j);
+  // f[n] += sum over n's pairs of coef[p] (x_other - x_n), for every body n with a pair.
+  void add(const Index* i, const Index* j, const double* coef, const Vec3* x, Vec3* f) const;
+  std::size_t memoryBytes() const {
+    return 4 * (bodies_.capacity() + byBody_.start.capacity() + byBody_.entry.capacity());
+  }
+
+private:
+  std::vector<Index> bodies_; // the bodies with a pair, ascending
+  Csr byBody_;                // by position in bodies_
+};
+
 // The same sum for a pair list without slots: every body through the CSR.
 inline void gatherCentralForces(const Csr& byBody, const Index* i, const Index* j,
                                 const double* coef, const Vec3* x, Vec3* f, std::size_t nBodies) {

@@ -136,6 +136,32 @@ void BondForce::setup(Scene& s) {
   forEachLaw([&](std::size_t k, const BondLaw& l) {
     if (!b.intact[k]) fractureEnergy_ += l.ruptureEnergy();
   });
+  passFaceContacts(s);
+}
+
+bool BondForce::takeFaceContacts(const Scene& s, ContactLawOf lawOf) {
+  if (contactLawOf_) return false;
+  contactLawOf_ = std::move(lawOf);
+  passFaceContacts(s);
+  return true;
+}
+
+// Only blocks of one radius and material: one law for the block, the pair law HertzLaw computes.
+void BondForce::passFaceContacts(const Scene& s) {
+  if (!contactLawOf_) return;
+  const Bodies& bd = s.bodies;
+  for (auto& lb : blocks_) {
+    const Index first = lb.firstBody(), end = first + static_cast<Index>(lb.bodies());
+    bool uniform = true;
+    for (Index n = first; n < end && uniform; ++n)
+      uniform = bd.r[n] == bd.r[first] && bd.material[n] == bd.material[first];
+    if (uniform && first < end) lb.takeFaceContacts(contactLawOf_(first, first));
+  }
+}
+
+bool BondForce::takesContact(Index i, Index j) const {
+  return std::any_of(blocks_.begin(), blocks_.end(),
+                     [&](const LatticeBonds& lb) { return lb.takesContact(i, j); });
 }
 
 std::size_t BondForce::latticeBonds() const {

@@ -9,6 +9,7 @@
 #include "core/StateIO.hpp"
 #include "engines/BondLaw.hpp"
 #include "engines/LatticeBonds.hpp"
+#include <functional>
 #include <vector>
 
 namespace spall {
@@ -29,6 +30,14 @@ public:
   std::size_t memoryBytes() const;  // allocated by this engine's arrays
   // Call after editing s.bonds.intact outside this engine (the lattice path keeps its own bits).
   void readIntact(const Scene& s);
+  // The coupling with a contact law (HertzLaw::setup): the lattice pass adds the contacts between
+  // face neighbours of every lattice block whose bodies share one radius and material, with the
+  // law lawOf(i, j) of such a pair, to its face bonds' coefficients (engines/LatticeBonds.hpp),
+  // also for blocks set up after the call. Taken for one contact law only: false if another
+  // took them. The law skips the pairs takesContact(i, j) in its force pass.
+  using ContactLawOf = std::function<ContactLaw(Index i, Index j)>;
+  bool takeFaceContacts(const Scene& s, ContactLawOf lawOf);
+  bool takesContact(Index i, Index j) const;
   void saveState(StateWriter& w) const override { w.put(broken_, fractureEnergy_); }
   void restoreState(StateReader& r) override; // bond states are scene data
 
@@ -56,6 +65,7 @@ private:
   void addLatticeRun(const Bonds& b, std::size_t first, std::size_t end,
                      const std::vector<std::uint32_t>& lawOf);
   template <class F> void forEachLaw(F f) const; // f(bond, its law), ascending
+  void passFaceContacts(const Scene& s);         // contactLawOf_'s to the blocks
 
   BondReading reading_;
   std::vector<BondLaw> laws_;           // distinct laws
@@ -69,6 +79,7 @@ private:
   std::vector<double> coef_;            // F / |d| of each general bond at the last evaluation
   Csr byBody_;                          // over general_ positions
   const Bonds* bonds_ = nullptr;        // the scene's: restoreState, laws by length
+  ContactLawOf contactLawOf_;           // of the contact law that took the face contacts
   std::size_t broken_ = 0;
   double fractureEnergy_ = 0;
 };

@@ -5,6 +5,8 @@
 #include "core/Registry.hpp"
 #include "core/Scene.hpp"
 #include "core/VectorClones.hpp"
+#include "engines/BondForce.hpp"
+#include "engines/BondLaw.hpp"
 #include "engines/Collider.hpp"
 #include <algorithm>
 #include <cmath>
@@ -32,6 +34,19 @@ void HertzLaw::setup(Scene& s) {
   if (plastic_.enabled()) plastic_.setup(s);
   validity_ = HertzValidity();
   validity_.observe(s); // the initial state (the collider is set up before force engines)
+  // The elastic law is the same in the lattice pass: the face contacts go there (any engine
+  // order: the bond force passes them to the blocks it sets up later). The lattice pass evaluates
+  // every face pair, listed or not, which is equivalent: a pair the collider leaves out was
+  // farther than r_i + r_j + skin at the rebuild and the collider rebuilds once a body moved skin
+  // / 2 (Collider.hpp), so it has no overlap and gets coefficient -0, as a listed pair without
+  // overlap does (except within the one step after a body passed skin / 2: there the list would
+  // miss a real contact, the lattice pass has it).
+  faceTaker_ = nullptr;
+  indexed_ = {-1, 0};
+  auto* bf = s.find<BondForce>();
+  if (!plastic_.enabled() && bf &&
+      bf->takeFaceContacts(s, [this, &s](Index i, Index j) { return lawOf(s, i, j); }))
+    faceTaker_ = bf;
 }
 
 void HertzLaw::finish(Scene&) {
@@ -48,20 +63,12 @@ double HertzLaw::eStar(const Scene& s, std::size_t p) const {
   return eStarTable_[mat[s.contacts.i[p]] * nMat_ + mat[s.contacts.j[p]]];
 }
 
-HertzLaw::PairLaw HertzLaw::pairLaw(const Scene& s, std::size_t p) const {
-  const double ri = s.bodies.r[s.contacts.i[p]], rj = s.bodies.r[s.contacts.j[p]];
-  const double rStar = ri * rj / (ri + rj);
-  return {ri + rj, 4.0 / 3.0 * eStar(s, p) * std::sqrt(rStar)}; // eq. 4.6
+ContactLaw HertzLaw::lawOf(const Scene& s, Index i, Index j) const {
+  const auto& b = s.bodies;
+  const double ri = b.r[i], rj = b.r[j], rStar = ri * rj / (ri + rj);
+  const double eStar = eStarTable_[b.material[i] * nMat_ + b.material[j]];
+  return {ri + rj, 4.0 / 3.0 * eStar * std::sqrt(rStar)}; // eq. 4.6
 }
-
-namespace {
-// Force on i of a pair at centre distance dist, over (x_j - x_i). The overlap is clamped, not
-// branched: in a lattice about half the candidate pairs overlap, at random.
-inline double hertzCoefficient(double dist, double reach, double law) {
-  const double overlap = std::max(reach - dist, 0.0);
-  return -law * overlap * std::sqrt(overlap) / dist;
-}
-} // namespace
 
 namespace {
 // coef[p] = -4/3 E* sqrt(R*) d^(3/2) / |x_j - x_i| for the pairs [begin, end), lawOf(p) the law of
@@ -74,8 +81,8 @@ template <class LawOf>
   for (std::size_t p = begin; p < end; ++p) {
     const Index i = 3 * ci[p], j = 3 * cj[p];
     const double dx = x[j] - x[i], dy = x[j + 1] - x[i + 1], dz = x[j + 2] - x[i + 2];
-    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const HertzLaw::PairLaw l = lawOf(p);
+    const double dist = bondLength(dx, dy, dz); // the lattice pass's |d| (HertzContact.hpp)
+    const ContactLaw l = lawOf(p);
     coef[p] = hertzCoefficient(dist, l.reach, l.coef);
   }
 }
@@ -86,7 +93,7 @@ template <class LawOf>
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
 hertzCoefficients(std::size_t begin, std::size_t end, const double* __restrict x,
                   const Index* __restrict ci, const Index* __restrict cj,
-                  const std::uint32_t* __restrict lawOf, const HertzLaw::PairLaw* __restrict laws,
+                  const std::uint32_t* __restrict lawOf, const ContactLaw* __restrict laws,
                   double* __restrict coef) {
   if (lawOf)
     hertzLoop(
@@ -99,23 +106,30 @@ hertzCoefficients(std::size_t begin, std::size_t end, const double* __restrict x
 
 void HertzLaw::addForces(const Scene& s, const State& st, Vec3* f) {
   const auto& c = s.contacts;
-  coef_.resize(c.size());
   indexContacts(s);
+  if (rest_.active) {
+    fillHertzCoefficients(st, rest_.i, rest_.j, rest_.lawOf, rest_.coef);
+    return rest_.gather.add(rest_.i.data(), rest_.j.data(), rest_.coef.data(), st.x, f);
+  }
+  coef_.resize(c.size());
   if (plastic_.enabled())
     plastic_.coefficients(s, st.x->data(), coef_.data());
   else
-    fillHertzCoefficients(s, st);
+    fillHertzCoefficients(st, c.i, c.j, lawOf_, coef_);
   gather_.add(c.byBody, c.i.data(), c.j.data(), coef_.data(), st.x, f, s.bodies.size());
 }
 
-void HertzLaw::fillHertzCoefficients(const Scene& s, const State& st) {
-  const auto& c = s.contacts;
+void HertzLaw::fillHertzCoefficients(const State& st, const std::vector<Index>& i,
+                                     const std::vector<Index>& j,
+                                     const std::vector<std::uint32_t>& lawOf,
+                                     std::vector<double>& coef) const {
+  coef.resize(i.size());
   const double* x = st.x->data();
   parallelRanges(
-      c.size(),
+      i.size(),
       [&](std::size_t begin, std::size_t end) {
-        hertzCoefficients(begin, end, x, c.i.data(), c.j.data(),
-                          lawOf_.empty() ? nullptr : lawOf_.data(), laws_.data(), coef_.data());
+        hertzCoefficients(begin, end, x, i.data(), j.data(), lawOf.empty() ? nullptr : lawOf.data(),
+                          laws_.data(), coef.data());
       },
       4096);
 }
@@ -123,11 +137,20 @@ void HertzLaw::fillHertzCoefficients(const Scene& s, const State& st) {
 void HertzLaw::indexContacts(const Scene& s) {
   const auto& c = s.contacts;
   if (indexed_ == std::pair{c.rebuilds, c.size()}) return;
+  indexed_ = {c.rebuilds, c.size()};
+  indexLaws(s);
+  indexRest(s);
+  if (rest_.active)
+    gather_ = CentralGather(); // not read by addForces: its per-body slots freed
+  else
+    gather_.build(c.byBody, c.i.data(), c.j.data());
+}
+
+void HertzLaw::indexLaws(const Scene& s) {
+  const auto& c = s.contacts;
   const Bodies& b = s.bodies;
-  gather_.build(c.byBody, c.i.data(), c.j.data());
   laws_.clear();
   lawOf_.clear(), lawOf_.shrink_to_fit(); // allocated once a second law shows up
-  indexed_ = {c.rebuilds, c.size()};
   // A pair's law is set by its radii and materials: most pairs share the previous pair's.
   using Key = std::tuple<double, double, std::int32_t, std::int32_t>;
   std::map<Key, std::uint32_t> index;
@@ -139,7 +162,7 @@ void HertzLaw::indexContacts(const Scene& s) {
     const Key key{b.r[i], b.r[j], b.material[i], b.material[j]};
     if (key != last) {
       auto [it, fresh] = index.emplace(key, static_cast<std::uint32_t>(laws_.size()));
-      if (fresh) laws_.push_back(pairLaw(s, p));
+      if (fresh) laws_.push_back(lawOf(s, i, j));
       last = key, lastLaw = it->second;
       if (lastLaw > 0 && lawOf_.empty()) lawOf_.assign(c.size(), 0); // the pairs so far: law 0
     }
@@ -151,15 +174,35 @@ void HertzLaw::indexContacts(const Scene& s) {
   parallelFor(
       c.size(),
       [&](std::size_t p) {
-        laws_[p] = pairLaw(s, p);
+        laws_[p] = lawOf(s, c.i[p], c.j[p]);
         lawOf_[p] = static_cast<std::uint32_t>(p);
       },
       4096);
 }
 
+void HertzLaw::indexRest(const Scene& s) {
+  const auto& c = s.contacts;
+  Rest& r = rest_;
+  r = Rest();
+  if (!faceTaker_) return;
+  std::vector<std::uint8_t> taken(c.size());
+  parallelFor(
+      c.size(), [&](std::size_t p) { taken[p] = faceTaker_->takesContact(c.i[p], c.j[p]); }, 4096);
+  if (std::find(taken.begin(), taken.end(), 1) == taken.end()) return; // none: the full pass
+  r.active = true;
+  for (std::size_t p = 0; p < c.size(); ++p) {
+    if (taken[p]) continue;
+    r.i.push_back(c.i[p]), r.j.push_back(c.j[p]);
+    if (!lawOf_.empty()) r.lawOf.push_back(lawOf_[p]);
+  }
+  r.gather.build(s.bodies.size(), r.i, r.j);
+}
+
 std::size_t HertzLaw::memoryBytes() const {
-  return sizeof(PairLaw) * laws_.capacity() + 4 * lawOf_.capacity() + 8 * coef_.capacity() +
-         gather_.memoryBytes();
+  return sizeof(ContactLaw) * laws_.capacity() + 4 * lawOf_.capacity() + 8 * coef_.capacity() +
+         gather_.memoryBytes() +
+         4 * (rest_.i.capacity() + rest_.j.capacity() + rest_.lawOf.capacity()) +
+         8 * rest_.coef.capacity() + rest_.gather.memoryBytes();
 }
 
 // coef_ of the step's last evaluation is not read any more: overwritten here.
@@ -167,9 +210,8 @@ void HertzLaw::addCommittedPairForces(const Scene& s, std::vector<Vec3>& out) {
   if (plastic_.enabled()) return plastic_.addPairForces(s, out);
   const auto& c = s.contacts;
   const Vec3* x = s.bodies.x.data();
-  coef_.resize(c.size());
   indexContacts(s);
-  fillHertzCoefficients(s, State{x, s.bodies.v.data(), s.time});
+  fillHertzCoefficients(State{x, s.bodies.v.data(), s.time}, c.i, c.j, lawOf_, coef_);
   parallelFor(
       c.size(), [&](std::size_t p) { out[p] += coef_[p] * (x[c.j[p]] - x[c.i[p]]); }, 4096);
 }

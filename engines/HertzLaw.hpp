@@ -7,16 +7,23 @@
 // yield pressure and keeps the per-pair history it needs.
 // Once per step, at the committed state, its validity monitor (engines/HertzValidity.hpp) tracks
 // the largest overlap / R* per contact class; a run past 0.1 ends with a warning on stderr.
+// With bond_force in the scene, the elastic law hands the contacts between face neighbours of its
+// lattice blocks to the lattice bond pass (BondForce::takeFaceContacts), which adds them in the
+// same per-site sums; addForces then evaluates only the other candidate pairs. Everything else
+// (committed pair forces, energy, stiffness, the monitor) still reads every candidate pair.
 #include "core/CentralForces.hpp"
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
 #include "core/StateIO.hpp"
 #include "engines/ElasticPlasticContact.hpp"
+#include "engines/HertzContact.hpp"
 #include "engines/HertzValidity.hpp"
 #include <utility>
 #include <vector>
 
 namespace spall {
+
+class BondForce;
 
 class HertzLaw : public ForceEngine {
 public:
@@ -46,28 +53,45 @@ public:
     indexed_ = {-1, 0};
   }
 
-  struct PairLaw { // eq. 4.6 of a candidate pair
-    double reach;  // r_i + r_j
-    double coef;   // 4/3 E* sqrt(R*)
-  };
   std::size_t memoryBytes() const; // allocated by the per-pair arrays
+  // The candidate pairs addForces evaluates (all but those the lattice bond pass takes), of the
+  // contact list it last evaluated.
+  std::size_t evaluatedPairs() const { return rest_.active ? rest_.i.size() : indexed_.second; }
 
 private:
-  PairLaw pairLaw(const Scene& s, std::size_t pair) const;
+  ContactLaw lawOf(const Scene& s, Index i, Index j) const; // eq. 4.6 of bodies i and j
   double eStar(const Scene& s, std::size_t pair) const;
-  // laws_, lawOf_ and gather_ for the current contact list (if it changed since the last call).
+  // laws_, lawOf_, gather_ or rest_ for the current contact list (if it changed since the last
+  // call).
   void indexContacts(const Scene& s);
-  void fillHertzCoefficients(const Scene& s, const State& st); // eq. 4.6 into coef_
+  void indexLaws(const Scene& s);
+  void indexRest(const Scene& s); // rest_, if the lattice pass takes some of the pairs
+  // eq. 4.6 into coef for the pairs (i, j), of laws lawOf (empty: one law) at the state st.
+  void fillHertzCoefficients(const State& st, const std::vector<Index>& i,
+                             const std::vector<Index>& j, const std::vector<std::uint32_t>& lawOf,
+                             std::vector<double>& coef) const;
   double stiffnessOverlap_; // overlap / R* assumed for the time-step estimate
   std::size_t nMat_ = 0;
   std::vector<double> eStarTable_;
   // The distinct laws of the candidate pairs and each pair's (none if there is one law), for the
   // contact list indexed_: a lattice has one or two (and one per tool), so 4 B per pair instead of
   // two doubles (polydisperse packings: one law per pair).
-  std::vector<PairLaw> laws_;
+  std::vector<ContactLaw> laws_;
   std::vector<std::uint32_t> lawOf_;
   std::vector<double> coef_; // force / distance of each pair at the last evaluation
   CentralGather gather_;     // coef_ into forces per body
+  // The bond force whose lattice pass took the face contacts, or null.
+  const BondForce* faceTaker_ = nullptr;
+  // With faceTaker_: the pairs it does not take (ascending), their laws (if lawOf_ is used),
+  // coefficients and gather. Active if it takes some: then gather_ and coef_ are not built for
+  // addForces (memory: few bodies have such a pair).
+  struct Rest {
+    bool active = false;
+    std::vector<Index> i, j;
+    std::vector<std::uint32_t> lawOf;
+    std::vector<double> coef;
+    SparseGather gather;
+  } rest_;
   // Contacts::rebuilds and size when laws_, lawOf_ and gather_ were filled.
   std::pair<std::int64_t, std::size_t> indexed_{-1, 0};
   HertzValidity validity_;

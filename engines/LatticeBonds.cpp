@@ -11,7 +11,8 @@
 namespace spall {
 
 namespace {
-// Where no body is: far from every body, so a bond to it has F = 0 (u > delta) and 0 / |d| = 0.
+// Where no body is: far from every body, so a bond to it has F = 0 (u > delta) and 0 / |d| = 0,
+// and a face contact with it no overlap.
 constexpr double kFar = 1e100;
 
 // Slot i's length |d| and intact bit (0 or 1) for bondCoefficients.
@@ -29,21 +30,18 @@ constexpr double kFar = 1e100;
   return intact * law.force(len - b0) / len;
 }
 
-// coef[i] = intact F(u) / |d| of the bond from site i to site i + offset, for the sites [0, n) of
-// a plane: the force on i is coef (x_j - x_i). The arithmetic is the general path's
-// (BondForce.cpp bondCoefficients) operation for operation. A free function over restrict
-// pointers kept out of line, so that g++ 12 vectorises it (structure of arrays, contiguous loads),
-// at the CPU's vector width (core/VectorClones.hpp). In chunks of sites, each loop iteration
-// computes a slot's law and division and the square root of the slot one chunk ahead: two short
-// independent chains, so the divider (square roots and divisions) and the other units work at
-// once. In one loop per slot, a slot's chain (square root, sine, division) was too long for the
-// out-of-order window to overlap enough slots.
-// Two sites without a body give 0 / 0: only sites without a body read that coefficient.
-[[gnu::noinline, SPALL_VECTOR_CLONES]] void
-bondCoefficients(int n, const double* __restrict x, const double* __restrict y,
-                 const double* __restrict z, std::ptrdiff_t offset,
-                 const std::uint16_t* __restrict bits, int d, BondLaw law, double b0,
-                 double* __restrict coef) {
+// coef[i] = coefficient(|d|, intact bit) of the bond from site i to site i + offset, for the
+// sites [0, n) of a plane (bondCoefficients). In chunks of sites, each loop iteration computes a
+// slot's law and division and the square root of the slot one chunk ahead: two short independent
+// chains, so the divider (square roots and divisions) and the other units work at once. In one
+// loop per slot, a slot's chain (square root, sine, division) was too long for the out-of-order
+// window to overlap enough slots.
+template <class Coefficient>
+[[gnu::always_inline]] inline void
+coefficientLoop(int n, const double* __restrict x, const double* __restrict y,
+                const double* __restrict z, std::ptrdiff_t offset,
+                const std::uint16_t* __restrict bits, int d, Coefficient coefficient,
+                double* __restrict coef) {
   constexpr int kChunk = 256;
   double len0[kChunk], intact0[kChunk], len1[kChunk], intact1[kChunk];
   double *len = len0, *intact = intact0, *lenAhead = len1, *intactAhead = intact1;
@@ -55,11 +53,37 @@ bondCoefficients(int n, const double* __restrict x, const double* __restrict y,
     int i = 0;
     for (; i < ahead; ++i) {
       measure(x + next, y + next, z + next, offset, bits + next, d, i, lenAhead[i], intactAhead[i]);
-      coef[c + i] = coefficient(law, b0, len[i], intact[i]);
+      coef[c + i] = coefficient(len[i], intact[i]);
     }
-    for (; i < m; ++i) coef[c + i] = coefficient(law, b0, len[i], intact[i]);
+    for (; i < m; ++i) coef[c + i] = coefficient(len[i], intact[i]);
     std::swap(len, lenAhead), std::swap(intact, intactAhead);
   }
+}
+
+// coef[i] = intact F(u) / |d| of the bond from site i to site i + offset, for the sites [0, n) of
+// a plane: the force on i is coef (x_j - x_i). The arithmetic is the general path's
+// (BondForce.cpp bondCoefficients) operation for operation. With a contact law (a face direction
+// of a block that takes its face contacts), plus the pair's Hertz coefficient, HertzLaw's to the
+// bit (engines/HertzContact.hpp: the same |d|). A free function over restrict pointers kept out of
+// line, so that g++ 12 vectorises it (structure of arrays, contiguous loads), at the CPU's vector
+// width (core/VectorClones.hpp). Two sites without a body give 0 / 0: only sites without a body
+// read that coefficient.
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void
+bondCoefficients(int n, const double* __restrict x, const double* __restrict y,
+                 const double* __restrict z, std::ptrdiff_t offset,
+                 const std::uint16_t* __restrict bits, int d, BondLaw law, double b0,
+                 const ContactLaw* contact, double* __restrict coef) {
+  if (contact)
+    coefficientLoop(
+        n, x, y, z, offset, bits, d,
+        [&, c = *contact](double len, double intact) {
+          return coefficient(law, b0, len, intact) + hertzCoefficient(len, c.reach, c.coef);
+        },
+        coef);
+  else
+    coefficientLoop(
+        n, x, y, z, offset, bits, d,
+        [&](double len, double intact) { return coefficient(law, b0, len, intact); }, coef);
 }
 
 // Eight doubles as one value (a GCC vector: one zmm register, or two ymm / four xmm in the narrower
@@ -281,6 +305,18 @@ bool LatticeBonds::setup(const Scene& s, const BondLattice& block,
   return true;
 }
 
+bool LatticeBonds::isFace(std::ptrdiff_t siteOffset) const {
+  const std::ptrdiff_t o = std::abs(siteOffset);
+  return o == 1 || o == row_ || o == plane_;
+}
+
+bool LatticeBonds::takesContact(Index i, Index j) const {
+  const auto qi = static_cast<std::size_t>(i - firstBody_),
+             qj = static_cast<std::size_t>(j - firstBody_);
+  return contacts_ && i != j && qi < site_.size() && qj < site_.size() &&
+         isFace(static_cast<std::ptrdiff_t>(site_[qj]) - site_[qi]);
+}
+
 void LatticeBonds::readIntact(const Bonds& b) {
   std::size_t k = firstBond_;
   for (const std::uint32_t p : site_) {
@@ -367,6 +403,8 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
   const std::uint16_t* bits = intact_.data();
   const std::uint32_t* site = site_.data();
   const std::ptrdiff_t plane = plane_, row = row_;
+  std::array<bool, kForward> face{}; // the directions whose coefficients add the contacts
+  for (int d = 0; d < kForward; ++d) face[d] = contacts_ && isFace(offset_[d]);
   // Slabs of planes: each computes the coefficients of its planes and those of the plane below
   // that reach up into the slab (every bond once, those twice), two planes at a time, then sums
   // its sites' bonds.
@@ -398,7 +436,8 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
               std::fill_n(coefOf(Z, d) + firstSite, planeSites, 0.0);
             else
               bondCoefficients(static_cast<int>(planeSites), xs + s0, ys + s0, zs + s0, offset_[d],
-                               bits + s0, d, law_[d], b0_[d], coefOf(Z, d) + firstSite);
+                               bits + s0, d, law_[d], b0_[d], face[d] ? &contact_ : nullptr,
+                               coefOf(Z, d) + firstSite);
           if (Z == z0) continue;
           // All sites from the plane's first to its last, the halo columns between its rows
           // included (their sums are not read). Ascending bond index per site: bonds from

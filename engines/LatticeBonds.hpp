@@ -6,8 +6,11 @@
 // are read. Each site sums its own 26 bonds in ascending bond index (backward directions first,
 // then forward), the order in which BondForce's general path sums a body's bonds: both paths give
 // bitwise the same forces, for any thread count, without atomics.
+// On request (BondForce::takeFaceContacts) the pass also adds the Hertz contacts between face
+// neighbour sites, each pair's coefficient added to its face bond's, instead of HertzLaw's pass.
 #include "core/Bonds.hpp"
 #include "engines/BondLaw.hpp"
+#include "engines/HertzContact.hpp"
 #include <array>
 #include <cstddef>
 #include <tbb/enumerable_thread_specific.h>
@@ -27,9 +30,16 @@ public:
              const std::vector<BondLaw>& laws);
   std::size_t firstBond() const { return firstBond_; }
   std::size_t endBond() const { return firstBond_ + bondCount_; }
+  Index firstBody() const { return firstBody_; }
+  std::size_t bodies() const { return site_.size(); }
   // Reads the intact bits from the scene's bond flags (after setup, a restore, or an edit).
   void readIntact(const Bonds& b);
-  // Adds the block's bond forces at positions x to f (both indexed by body).
+  // From now on addForces adds, for every pair of bodies on face neighbour sites, bonded or not,
+  // the Hertz force of eq. 4.6 with the given law (the block's one radius and material).
+  void takeFaceContacts(const ContactLaw& law) { contact_ = law, contacts_ = true; }
+  // Whether addForces adds the contact of bodies i and j (any order).
+  bool takesContact(Index i, Index j) const;
+  // Adds the block's bond forces (and face contacts) at positions x to f (both indexed by body).
   void addForces(const Vec3* x, Vec3* f);
   // Whether an intact bond of the block is past delta at positions x: one vectorised pass over
   // the sites, so that BondForce::step looks for the block's ruptures only in steps that have one.
@@ -40,13 +50,16 @@ public:
   std::size_t memoryBytes() const; // allocated by the arrays
 
 private:
-  void scatter(const Vec3* x); // positions onto the site grid
+  void scatter(const Vec3* x);                  // positions onto the site grid
+  bool isFace(std::ptrdiff_t siteOffset) const; // between face neighbour sites
   std::array<int, 3> cells_{};
   std::ptrdiff_t row_ = 0, plane_ = 0;                   // padded row and plane lengths
   std::array<std::ptrdiff_t, kForward> offset_{}, dz_{}; // forward neighbour: site offset, dz
   std::array<BondLaw, kForward> law_{};
   std::array<double, kForward> b0_{};
   std::array<double, kForward> held_{}; // largest squared length that holds (RuptureLimit.hpp)
+  ContactLaw contact_{};                // of the face contacts, if contacts_
+  bool contacts_ = false;
   Index firstBody_ = 0;
   std::size_t firstBond_ = 0, bondCount_ = 0;
   std::vector<std::uint32_t> site_;      // padded site of each body of the block

@@ -12,6 +12,7 @@ add_executable(test_core
   ${CMAKE_CURRENT_LIST_DIR}/test_elastic_plastic.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_energy.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_energy_guard.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_face_contacts.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_hertz.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_lattice_bonds.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_lattice_elasticity.cpp

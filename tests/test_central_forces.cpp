@@ -1,6 +1,7 @@
 // The per-body gather of central pair forces (core/CentralForces.hpp): its fixed slots (bodies
-// with 1..6 pairs, padded with zero terms) and its CSR path give bitwise the sums of a plain loop
-// over each body's pairs in ascending order, for any thread count.
+// with 1..6 pairs, padded with zero terms), its CSR path and the sparse gather (only the bodies
+// with a pair) give bitwise the sums of a plain loop over each body's pairs in ascending order,
+// for any thread count.
 #include "core/CentralForces.hpp"
 #include "core/Parallel.hpp"
 #include "core/Rng.hpp"
@@ -39,13 +40,17 @@ void checkGather(std::size_t n, const std::vector<Index>& a, const std::vector<I
   }
   CentralGather gather;
   gather.build(byBody, a.data(), b.data());
+  SparseGather sparse;
+  sparse.build(n, a, b);
   for (int threads : {1, 2}) {
     ThreadLimit limit(threads);
-    std::vector<Vec3> slots = f0, csr = f0;
+    std::vector<Vec3> slots = f0, csr = f0, few = f0;
     gather.add(byBody, a.data(), b.data(), coef.data(), x.data(), slots.data(), n);
     gatherCentralForces(byBody, a.data(), b.data(), coef.data(), x.data(), csr.data(), n);
+    sparse.add(a.data(), b.data(), coef.data(), x.data(), few.data());
     CHECK(std::memcmp(slots.data(), expected.data(), n * sizeof(Vec3)) == 0);
     CHECK(std::memcmp(csr.data(), expected.data(), n * sizeof(Vec3)) == 0);
+    CHECK(std::memcmp(few.data(), expected.data(), n * sizeof(Vec3)) == 0);
   }
 }
 } // namespace
