@@ -4,6 +4,7 @@
 #include "core/Scene.hpp"
 #include "core/VectorClones.hpp"
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 
@@ -19,53 +20,88 @@ struct Best {
   std::size_t pair = 0;
 };
 
+// d / R* of a pair from the offset of its centres and its radii, 0 without overlap (clamped, not
+// branched; also 0 for NaN): overlapRatio's operations for an overlapping pair, in every path.
+inline double ratioOf(double dx, double dy, double dz, double ri, double rj) {
+  const double reach = ri + rj, d = reach - std::sqrt(dx * dx + dy * dy + dz * dz);
+  return blend(d > 0, d, 0.0) * reach / (ri * rj);
+}
+
+// ratio[p - begin] = d / R* of the pairs [begin, end); returns the largest of them. With Uniform
+// every body of the pairs has the radius `radius` (a lattice without tools: no radius gathers). A
+// free function over restrict pointers, like the Hertz force pass, so that g++ vectorises it at
+// the CPU's width; the largest is a maximum of bit patterns (of doubles >= 0, ordered as their
+// values), which g++ vectorises where a maximum of doubles would need -ffast-math.
+template <bool Uniform>
+[[gnu::noinline, SPALL_VECTOR_CLONES]] double
+overlapRatios(std::size_t begin, std::size_t end, const double* __restrict x,
+              const double* __restrict r, double radius, const Index* __restrict ci,
+              const Index* __restrict cj, double* __restrict ratio) {
+  std::int64_t largest = 0;
+  for (std::size_t p = begin; p < end; ++p) {
+    const Index i = 3 * ci[p], j = 3 * cj[p];
+    const double q = ratioOf(x[j] - x[i], x[j + 1] - x[i + 1], x[j + 2] - x[i + 2],
+                             Uniform ? radius : r[ci[p]], Uniform ? radius : r[cj[p]]);
+    ratio[p - begin] = q;
+    largest = std::max(largest, std::bit_cast<std::int64_t>(q));
+  }
+  return std::bit_cast<double>(largest);
+}
+
 // d / R* of candidate pair p at the committed positions (0 without overlap).
 double overlapRatio(const Bodies& b, const Contacts& c, std::size_t p) {
   const Index i = c.i[p], j = c.j[p];
-  const double reach = b.r[i] + b.r[j], d = reach - (b.x[j] - b.x[i]).norm();
-  return d > 0 ? d * reach / (b.r[i] * b.r[j]) : 0.0;
-}
-
-// ratio[p - begin] = d / R* of the pairs [begin, end), overlapRatio's operations for an
-// overlapping pair (0 otherwise). A free function over restrict pointers, like the Hertz force
-// pass, so that g++ vectorises it at the CPU's width.
-[[gnu::noinline, SPALL_VECTOR_CLONES]] void
-overlapRatios(std::size_t begin, std::size_t end, const double* __restrict x,
-              const double* __restrict r, const Index* __restrict ci, const Index* __restrict cj,
-              double* __restrict ratio) {
-  for (std::size_t p = begin; p < end; ++p) {
-    const Index i = 3 * ci[p], j = 3 * cj[p];
-    const double dx = x[j] - x[i], dy = x[j + 1] - x[i + 1], dz = x[j + 2] - x[i + 2];
-    const double ri = r[ci[p]], rj = r[cj[p]];
-    const double reach = ri + rj, d = reach - std::sqrt(dx * dx + dy * dy + dz * dz);
-    ratio[p - begin] = std::max(d, 0.0) * reach / (ri * rj); // clamped, not branched
-  }
+  const Vec3 d = b.x[j] - b.x[i];
+  return ratioOf(d.x(), d.y(), d.z(), b.r[i], b.r[j]);
 }
 
 // The largest d / R* of each class over the pairs [begin, end) and its first pair; toolPairs
-// (ascending) are the pairs with a tool in them.
+// (ascending) are the pairs with a tool in them, `radius` > 0 the radius of every other body.
 std::array<Best, kContactClasses> largestOverlaps(std::size_t begin, std::size_t end,
                                                   const Bodies& b, const Contacts& c,
-                                                  const std::vector<std::size_t>& toolPairs) {
+                                                  const std::vector<std::size_t>& toolPairs,
+                                                  double radius) {
   Best pp, tp;
   auto tool = std::lower_bound(toolPairs.begin(), toolPairs.end(), begin);
   constexpr std::size_t block = 512;
   double ratio[block];
+  const double* x = b.x.data()->data();
   for (std::size_t first = begin; first < end; first += block) {
     const std::size_t n = std::min(block, end - first);
-    overlapRatios(first, first + n, b.x.data()->data(), b.r.data(), c.i.data(), c.j.data(), ratio);
+    const double top = radius > 0 ? overlapRatios<true>(first, first + n, x, b.r.data(), radius,
+                                                        c.i.data(), c.j.data(), ratio)
+                                  : overlapRatios<false>(first, first + n, x, b.r.data(), 0,
+                                                         c.i.data(), c.j.data(), ratio);
+    const bool tools = tool != toolPairs.end() && *tool < first + n;
     for (; tool != toolPairs.end() && *tool < first + n; ++tool) {
-      double& q = ratio[*tool - first];
+      const double q = overlapRatio(b, c, *tool);
       if (q > tp.ratio) tp = {q, *tool};
-      q = 0;
+      ratio[*tool - first] = 0;
     }
-    for (std::size_t q = 0; q < n; ++q)
-      if (ratio[q] > pp.ratio) pp = {ratio[q], first + q};
+    if (tools) { // the block's largest may be a tool pair's: scan what is left
+      for (std::size_t q = 0; q < n; ++q)
+        if (ratio[q] > pp.ratio) pp = {ratio[q], first + q};
+    } else if (top > pp.ratio) { // the first pair of the block's largest
+      std::size_t q = 0;
+      while (ratio[q] != top) ++q;
+      pp = {top, first + q};
+    }
   }
   std::array<Best, kContactClasses> out;
   out[static_cast<std::size_t>(ContactClass::ParticleParticle)] = pp;
   out[static_cast<std::size_t>(ContactClass::ToolParticle)] = tp;
   return out;
+}
+
+// The radius of every body that is not a tool, or 0 if they differ (or there is none).
+double commonRadius(const Bodies& b) {
+  double r = -1;
+  for (std::size_t n = 0; n < b.size(); ++n)
+    if (!b.isTool(static_cast<Index>(n))) {
+      if (r >= 0 && b.r[n] != r) return 0;
+      r = b.r[n];
+    }
+  return std::max(r, 0.0);
 }
 } // namespace
 
@@ -77,6 +113,7 @@ void HertzValidity::observe(Scene& s) {
     for (std::size_t p = 0; p < c.size(); ++p)
       if (b.isTool(c.i[p]) || b.isTool(c.j[p])) toolPairs_.push_back(p);
     toolPairsOf_ = {c.rebuilds, c.size()};
+    radius_ = commonRadius(b);
   }
   // Fixed chunks, combined in order with a strict '>': the first largest pair wins, as serially.
   constexpr std::size_t chunk = 8192;
@@ -85,8 +122,8 @@ void HertzValidity::observe(Scene& s) {
   parallelFor(
       nChunks,
       [&](std::size_t k) {
-        found[k] =
-            largestOverlaps(k * chunk, std::min(c.size(), (k + 1) * chunk), b, c, toolPairs_);
+        found[k] = largestOverlaps(k * chunk, std::min(c.size(), (k + 1) * chunk), b, c, toolPairs_,
+                                   radius_);
       },
       1);
   std::array<Best, kContactClasses> best{};

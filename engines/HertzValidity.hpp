@@ -67,6 +67,7 @@ private:
   // The candidate pairs with a tool in them, of the contact list (Contacts::rebuilds, size).
   std::vector<std::size_t> toolPairs_;
   std::pair<std::int64_t, std::size_t> toolPairsOf_{-1, 0};
+  double radius_ = 0; // of every body that is not a tool (0: they differ), found with toolPairs_
 };
 
 } // namespace spall

@@ -201,3 +201,65 @@ TEST_CASE(
     }
   }
 }
+
+TEST_CASE("the validity monitor finds the first largest overlap of each class, as a plain scan") {
+  // A jittered lattice block (several 512-pair blocks and 8192-pair chunks) with an indenter in
+  // contact; equal particle radii (the monitor's path without radius gathers) and one particle a
+  // little larger (the general path).
+  for (const bool equal : {true, false}) {
+    INFO((equal ? "equal radii" : "one radius differs"));
+    auto s = test::sceneFromIni(R"(
+[lattice]
+size = 2.32e-6 2.32e-6 1.16e-6
+radius = 58e-9
+[sphere.indenter]
+group = indenter
+radius = 300e-9
+[engines]
+list = collider hertz_law rk4
+)",
+                                false, 3);
+    Bodies& b = s->bodies;
+    Rng rng(5);
+    for (auto& x : b.x)
+      for (int k = 0; k < 3; ++k) x[k] += 3e-9 * (2 * rng.uniform() - 1);
+    // The indenter 20 nm into the top particle nearest the block's centre line.
+    Index tool = 0, top = 0;
+    Vec3 lo = b.x[0], hi = b.x[0];
+    for (Index n = 0; n < static_cast<Index>(b.size()); ++n)
+      if (b.isTool(n))
+        tool = n;
+      else
+        lo = lo.cwiseMin(b.x[n]), hi = hi.cwiseMax(b.x[n]);
+    const Vec3 mid = (lo + hi) / 2;
+    for (Index n = 0; n < static_cast<Index>(b.size()); ++n)
+      if (!b.isTool(n) && b.x[n].z() > hi.z() - 30e-9 &&
+          (b.x[n] - mid).head<2>().norm() < (b.x[top] - mid).head<2>().norm())
+        top = n;
+    b.x[tool] = b.x[top] + Vec3(0, 0, b.r[top] + b.r[tool] - 20e-9);
+    if (!equal) b.r[b.size() / 2] *= 1.0001;
+    s->setup();
+    const Contacts& c = s->contacts;
+    REQUIRE(c.size() > 8192);
+    // The plain scan: d / R* of every pair in pair order, the first largest of each class.
+    std::size_t best[2] = {0, 0};
+    double largest[2] = {0, 0};
+    for (std::size_t p = 0; p < c.size(); ++p) {
+      const Index i = c.i[p], j = c.j[p];
+      const double reach = b.r[i] + b.r[j], d = reach - (b.x[j] - b.x[i]).norm();
+      const double ratio = d > 0 ? d * reach / (b.r[i] * b.r[j]) : 0.0;
+      const int tool = b.isTool(i) || b.isTool(j);
+      if (ratio > largest[tool]) largest[tool] = ratio, best[tool] = p;
+    }
+    REQUIRE(largest[0] > 0);
+    REQUIRE(largest[1] > 0);
+    const HertzValidity& v = s->find<HertzLaw>()->validity();
+    for (const auto cls : {ContactClass::ParticleParticle, ContactClass::ToolParticle}) {
+      const auto k = static_cast<std::size_t>(cls);
+      CHECK(v.current(cls) == largest[k]);
+      CHECK(v.peak(cls).ratio == largest[k]);
+      CHECK(v.peak(cls).idI == b.id[c.i[best[k]]]);
+      CHECK(v.peak(cls).idJ == b.id[c.j[best[k]]]);
+    }
+  }
+}
