@@ -10,7 +10,8 @@
 namespace spall {
 
 namespace {
-constexpr std::size_t kBlock = 2048; // bodies per reduce leaf, and per power buffer
+constexpr std::size_t kBlock = 2048; // bodies per reduce leaf (the power sum's order)
+constexpr std::size_t kChunk = 512;  // bodies per damp or dampAll call
 
 // For the bodies [0, n): f += F_D, power[i] = F_D . v of body i (0 if undamped), F_D,k = -alpha
 // sign(v_k) |F_k| on the damped components (damped[group[i]] = 1 and k not blocked), 0 on the
@@ -38,6 +39,53 @@ damp(std::size_t n, double alpha, const double* __restrict damped, const GroupId
     power[i] = blend(on != 0, p, 0.0);
   }
 }
+
+// True if the bodies [0, n) are all of group[0] and unblocked (byte compares, no table gather); the
+// caller checks that group[0] is damped: the usual chunk, which dampAll takes.
+[[gnu::noinline, SPALL_VECTOR_CLONES]] bool oneFreeGroup(std::size_t n,
+                                                         const GroupId* __restrict group,
+                                                         const std::uint8_t* __restrict blocked) {
+  unsigned off = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    off |= static_cast<unsigned>(group[i] ^ group[0]) | blocked[i];
+  return off == 0;
+}
+
+// damp's operations where every component is damped, over the 3 n components as one flat array:
+// prod[j] = F_D,j v_j. Without the per-body masks, whose interleaving with the x y z components
+// costs more than the arithmetic, the loop is twice as fast as damp.
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void dampAll(std::size_t n3, double alpha,
+                                                    const double* __restrict v,
+                                                    double* __restrict f, double* __restrict prod) {
+  for (std::size_t j = 0; j < n3; ++j) {
+    const double vk = v[j], fk = f[j];
+    const double sign = static_cast<double>(vk > 0) - static_cast<double>(vk < 0);
+    const double fd = -alpha * sign * std::abs(fk);
+    f[j] = fk + fd;
+    prod[j] = fd * vk;
+  }
+}
+
+// f += F_D and power + F_D . v of the bodies [begin, end), in body order, by chunks of kChunk: a
+// chunk of one damped group, unblocked, through dampAll (F_D . v summed per body as damp
+// sums it), the others through damp.
+double dampRange(std::size_t begin, std::size_t end, double alpha, const double* damped,
+                 const Bodies& b, const Vec3* v, Vec3* f, double power) {
+  double buf[3 * kChunk];
+  for (std::size_t first = begin; first < end; first += kChunk) {
+    const std::size_t n = std::min(kChunk, end - first);
+    const GroupId* group = b.group.data() + first;
+    const std::uint8_t* blocked = b.blocked.data() + first;
+    if (damped[group[0]] == 1 && oneFreeGroup(n, group, blocked)) {
+      dampAll(3 * n, alpha, v[first].data(), f[first].data(), buf);
+      for (std::size_t i = 0; i < n; ++i) power += (buf[3 * i] + buf[3 * i + 1]) + buf[3 * i + 2];
+    } else {
+      damp(n, alpha, damped, group, blocked, v[first].data(), f[first].data(), buf);
+      for (std::size_t i = 0; i < n; ++i) power += buf[i]; // an undamped body adds 0: no change
+    }
+  }
+  return power;
+}
 } // namespace
 
 LocalDamper::LocalDamper(Params& p)
@@ -54,18 +102,11 @@ void LocalDamper::setup(Scene& s) {
 void LocalDamper::addForces(const Scene& s, const State& st, Vec3* f) {
   const Bodies& b = s.bodies;
   // Deterministic reduce: fixed splitting, so the power sum does not depend on the thread count.
-  // Each leaf sums its bodies' powers in body order (an undamped body adds 0: no change).
+  // Each leaf sums its bodies' powers in body order.
   lastPower_ = tbb::parallel_deterministic_reduce(
       tbb::blocked_range<std::size_t>(0, b.size(), kBlock), 0.0,
       [&](const auto& r, double power) {
-        double buf[kBlock];
-        for (std::size_t first = r.begin(); first < r.end(); first += kBlock) {
-          const std::size_t n = std::min(kBlock, r.end() - first);
-          damp(n, alpha_, damps_.data(), b.group.data() + first, b.blocked.data() + first,
-               st.v[first].data(), f[first].data(), buf);
-          for (std::size_t i = 0; i < n; ++i) power += buf[i];
-        }
-        return power;
+        return dampRange(r.begin(), r.end(), alpha_, damps_.data(), b, st.v, f, power);
       },
       std::plus<>());
 }

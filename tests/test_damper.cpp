@@ -4,6 +4,8 @@
 #include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 
 using namespace spall;
 
@@ -57,7 +59,8 @@ dt = 1e-12
 
 TEST_CASE("damping force and power per body: eq. 4.18 on damped, unblocked components, bitwise") {
   // Several reduce blocks (2048 bodies); undamped (projectile) and blocked bodies, zero velocity
-  // components and signed zero forces among them.
+  // components and signed zero forces among them in the first half; the second half all damped
+  // and unblocked (LocalDamper's flat loop).
   Scene s;
   const GroupId projectile = *s.bodies.groups.find("projectile");
   Rng rng(7);
@@ -71,8 +74,8 @@ TEST_CASE("damping force and power per body: eq. 4.18 on damped, unblocked compo
   for (int n = 0; n < 5000; ++n) {
     BodySpec b;
     b.mass = b.radius = 1;
-    b.group = n % 7 == 0 ? projectile : GroupId{0};
-    b.blocked = static_cast<std::uint8_t>(n % 3 == 0 ? n % 8 : kFreeDof);
+    b.group = n < 2500 && n % 7 == 0 ? projectile : GroupId{0};
+    b.blocked = static_cast<std::uint8_t>(n < 2500 && n % 3 == 0 ? n % 8 : kFreeDof);
     b.v = draw(n, 11);
     s.bodies.add(b);
     f.push_back(draw(n, 13));
@@ -81,7 +84,7 @@ TEST_CASE("damping force and power per body: eq. 4.18 on damped, unblocked compo
   Params p(c, "local_damper");
   LocalDamper damper(p);
   std::vector<Vec3> want = f;
-  double power = 0;
+  std::vector<double> power(f.size(), 0.0);
   for (std::size_t n = 0; n < f.size(); ++n) {
     if (s.bodies.group[n] == projectile) continue;
     Vec3 fd;
@@ -91,7 +94,7 @@ TEST_CASE("damping force and power per body: eq. 4.18 on damped, unblocked compo
           (s.bodies.blocked[n] >> k & 1u) ? 0.0 : -0.7 * ((v > 0) - (v < 0)) * std::abs(f[n][k]);
     }
     want[n] += fd;
-    power += fd.dot(s.bodies.v[n]);
+    power[n] = fd.dot(s.bodies.v[n]);
   }
   damper.addForces(s, State{s.bodies.x.data(), s.bodies.v.data(), 0.0}, f.data());
   for (std::size_t n = 0; n < f.size(); ++n)
@@ -102,7 +105,15 @@ TEST_CASE("damping force and power per body: eq. 4.18 on damped, unblocked compo
   damper.acceptEvaluation(1.0);
   EnergyLedger l;
   damper.reportEnergy(s, l);
-  CHECK(power < 0);
-  // The sum is over reduce blocks in a fixed tree: the same terms, another order.
-  CHECK(-l.dissipated.at("damping") == Approx(power).epsilon(1e-13));
+  // The sum: each 2048-body leaf of the deterministic reduce in body order, the leaves in its tree.
+  const double sum = tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, f.size(), 2048), 0.0,
+      [&](const auto& r, double p) {
+        for (std::size_t n = r.begin(); n < r.end(); ++n) p += power[n];
+        return p;
+      },
+      std::plus<>());
+  CHECK(sum < 0);
+  CHECK(std::bit_cast<std::uint64_t>(-l.dissipated.at("damping")) ==
+        std::bit_cast<std::uint64_t>(sum));
 }
