@@ -8,6 +8,7 @@
 #include "engines/BondForce.hpp"
 #include "engines/HertzLaw.hpp"
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstring>
 
 using namespace spall;
@@ -67,6 +68,51 @@ double overlappingFaceFraction(const Scene& s) {
   return faces ? static_cast<double>(overlapping) / static_cast<double>(faces) : 0;
 }
 
+// The forces of bond_force then hertz_law on s computed here by plain scalar code in the fused
+// order: per body its bonds in ascending index, coef (x_other - x_n) with coef = intact F(u) / |d|
+// plus, for a face bond, the pair's Hertz coefficient; then the sum over its other candidate
+// pairs (not face pairs of the block) in ascending order.
+std::vector<Vec3> scalarFusedForces(const Scene& s) {
+  const Bonds& b = s.bonds;
+  const auto& bd = s.bodies;
+  const auto& x = bd.x;
+  const auto& bf = *s.find<BondForce>();
+  auto hertz = [&](Index i, Index j, double len) { // eq. 4.6, HertzLaw's arithmetic
+    const Material &mi = s.material(bd.material[i]), &mj = s.material(bd.material[j]);
+    const double eStar = 1 / ((1 - mi.nu * mi.nu) / mi.E + (1 - mj.nu * mj.nu) / mj.E);
+    const double ri = bd.r[i], rj = bd.r[j], rStar = ri * rj / (ri + rj);
+    return hertzCoefficient(len, ri + rj, 4.0 / 3.0 * eStar * std::sqrt(rStar));
+  };
+  auto length = [&](Index i, Index j) {
+    const Vec3 d = x[j] - x[i];
+    return std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z());
+  };
+  std::vector<std::vector<std::size_t>> bondsOf(bd.size()), pairsOf(bd.size());
+  for (std::size_t k = 0; k < b.size(); ++k)
+    bondsOf[b.i[k]].push_back(k), bondsOf[b.j[k]].push_back(k);
+  const auto& c = s.contacts;
+  for (std::size_t p = 0; p < c.size(); ++p)
+    if (!bf.takesContact(c.i[p], c.j[p]))
+      pairsOf[c.i[p]].push_back(p), pairsOf[c.j[p]].push_back(p);
+  std::vector<Vec3> f(bd.size(), Vec3::Zero());
+  for (std::size_t n = 0; n < f.size(); ++n) {
+    Vec3 sum = Vec3::Zero();
+    for (const std::size_t k : bondsOf[n]) {
+      const double len = length(b.i[k], b.j[k]);
+      double coef = static_cast<double>(b.intact[k]) * bf.law(k).force(len - b.b0[k]) / len;
+      if (b.b0[k] < 1.2 * (bd.r[b.i[k]] + bd.r[b.j[k]])) coef += hertz(b.i[k], b.j[k], len);
+      sum += coef * (x[b.i[k] ^ b.j[k] ^ static_cast<Index>(n)] - x[n]);
+    }
+    f[n] += sum;
+    sum = Vec3::Zero();
+    for (const std::size_t p : pairsOf[n])
+      sum += hertz(c.i[p], c.j[p], length(c.i[p], c.j[p])) *
+             (x[c.i[p] ^ c.j[p] ^ static_cast<Index>(n)] - x[n]);
+    f[n] += sum;
+  }
+  return f;
+}
+
 void checkClose(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   REQUIRE(a.size() == b.size());
   double diff = 0, scale = 0;
@@ -111,14 +157,24 @@ TEST_CASE("the lattice pass's face contacts are bitwise the same at 1 and 2 thre
   for (const int threads : {1, 2}) {
     ThreadLimit limit(threads);
     auto s = block(false, "collider bond_force hertz_law rk4");
-    REQUIRE(s->find<HertzLaw>()->evaluatedPairs() < s->contacts.size());
     f[threads - 1] = forces(*s);
+    REQUIRE(s->find<HertzLaw>()->evaluatedPairs() < s->contacts.size());
     for (int k = 0; k < 20; ++k) s->step(); // collider rebuilds and ruptures included
     const auto after = forces(*s);
     f[threads - 1].insert(f[threads - 1].end(), after.begin(), after.end());
   }
   REQUIRE(f[0].size() == f[1].size());
   CHECK(std::memcmp(f[0].data(), f[1].data(), f[0].size() * sizeof(Vec3)) == 0);
+}
+
+// The pass runs at the CPU's vector width (core/VectorClones.hpp); every width must give the
+// bits of scalar code (under valgrind, which has no AVX-512, the AVX2 clone runs).
+TEST_CASE("the lattice pass's face contacts give bitwise the forces of scalar code") {
+  auto s = block(false, "collider bond_force hertz_law rk4");
+  const auto f = forces(*s), ref = scalarFusedForces(*s);
+  REQUIRE(s->find<HertzLaw>()->evaluatedPairs() < s->contacts.size());
+  REQUIRE(f.size() == ref.size());
+  CHECK(std::memcmp(f.data(), ref.data(), f.size() * sizeof(Vec3)) == 0);
 }
 
 TEST_CASE("face contacts stay with hertz_law without bond_force or with elastic_plastic") {
