@@ -26,6 +26,20 @@ bool ruptureCauseValid(std::uint8_t c) {
   return c <= static_cast<std::uint8_t>(RuptureCause::Tension);
 }
 
+RuptureEvent* Ruptures::append(std::size_t n, std::int64_t step, double time) {
+  const std::size_t first = events_.size();
+  if (n && (commits_.empty() || commits_.back().step != step || commits_.back().time != time))
+    commits_.push_back({step, time, first});
+  events_.resize(first + n);
+  return events_.data() + first;
+}
+
+const Ruptures::Commit& Ruptures::commitOf(std::size_t e) const {
+  return *(std::upper_bound(commits_.begin(), commits_.end(), e,
+                            [](std::size_t k, const Commit& c) { return k < c.first; }) -
+           1);
+}
+
 std::size_t Bonds::countBroken() const {
   return static_cast<std::size_t>(std::count(intact.begin(), intact.end(), 0));
 }

@@ -38,19 +38,46 @@ enum class RuptureCause : std::uint8_t { Tension };
 const char* ruptureCauseName(RuptureCause c);
 bool ruptureCauseValid(std::uint8_t c);
 
-// A committed bond rupture (step, time, bond, midpoint, cause; docs/model.md §3); the two bodies
-// follow from the bond. 48 B: a step may commit a third of a block's bonds.
+// A committed bond rupture (docs/model.md §3): the bond, the midpoint of its two bodies at the
+// commit, why; the bodies follow from the bond, the step and time from the commit (Ruptures). 32 B:
+// a step may commit a third of a block's bonds.
 struct RuptureEvent {
   RuptureEvent() {} // uninitialised: BondForce sizes the log for a step's events, then fills it
-  RuptureEvent(std::int64_t step, double time, std::uint32_t bond, const Vec3& midpoint,
-               RuptureCause cause)
-      : step(step), time(time), midpoint(midpoint), bond(bond), cause(cause) {}
-  std::int64_t step;
-  double time;
+  RuptureEvent(std::uint32_t bond, const Vec3& midpoint, RuptureCause cause)
+      : midpoint(midpoint), bond(bond), cause(cause) {}
   Vec3 midpoint;
   std::uint32_t bond;
   RuptureCause cause;
 };
-static_assert(sizeof(RuptureEvent) == 48);
+static_assert(sizeof(RuptureEvent) == 32);
+
+// The scene's rupture log: the events in commit order, and the step and time of each commit (one
+// per step that broke bonds), so that no event repeats them.
+class Ruptures {
+public:
+  std::size_t size() const { return events_.size(); }
+  bool empty() const { return events_.empty(); }
+  const RuptureEvent& operator[](std::size_t e) const { return events_[e]; }
+  std::vector<RuptureEvent>::const_iterator begin() const { return events_.begin(); }
+  std::vector<RuptureEvent>::const_iterator end() const { return events_.end(); }
+  std::int64_t step(std::size_t e) const { return commitOf(e).step; } // of event e's commit
+  double time(std::size_t e) const { return commitOf(e).time; }
+  // n more events committed at (step, time), left uninitialised: the first of them.
+  RuptureEvent* append(std::size_t n, std::int64_t step, double time);
+  void push_back(std::int64_t step, double time, const RuptureEvent& e) {
+    *append(1, step, time) = e;
+  }
+  void clear() { events_.clear(), commits_.clear(); }
+
+private:
+  struct Commit {
+    std::int64_t step;
+    double time;
+    std::size_t first; // event
+  };
+  const Commit& commitOf(std::size_t e) const;
+  std::vector<RuptureEvent> events_;
+  std::vector<Commit> commits_;
+};
 
 } // namespace spall

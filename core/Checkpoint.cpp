@@ -22,15 +22,28 @@ std::uint32_t crc32(const std::string& bytes) {
 
 } // namespace
 
-// In namespace spall (not the anonymous one), so the vector template finds them by ADL.
-void write(StateWriter& w, const RuptureEvent& e) {
-  w.put(e.step, e.time, e.bond, e.midpoint, static_cast<std::uint8_t>(e.cause));
+// Format 6's list of (step, time, bond, midpoint, cause) per rupture. In namespace spall (not the
+// anonymous one), so that put and get find them by ADL.
+void write(StateWriter& w, const Ruptures& log) {
+  w.put(static_cast<std::uint64_t>(log.size()));
+  for (std::size_t e = 0; e < log.size(); ++e)
+    w.put(log.step(e), log.time(e), log[e].bond, log[e].midpoint,
+          static_cast<std::uint8_t>(log[e].cause));
 }
-void read(StateReader& r, RuptureEvent& e) {
-  std::uint8_t cause = 0;
-  r.get(e.step, e.time, e.bond, e.midpoint, cause);
-  if (!ruptureCauseValid(cause)) r.fail("bad rupture cause " + std::to_string(cause));
-  e.cause = static_cast<RuptureCause>(cause);
+void read(StateReader& r, Ruptures& log) {
+  std::uint64_t n = 0;
+  r.get(n);
+  log.clear();
+  for (std::uint64_t e = 0; e < n; ++e) {
+    std::int64_t step = 0;
+    double time = 0;
+    RuptureEvent event;
+    std::uint8_t cause = 0;
+    r.get(step, time, event.bond, event.midpoint, cause);
+    if (!ruptureCauseValid(cause)) r.fail("bad rupture cause " + std::to_string(cause));
+    event.cause = static_cast<RuptureCause>(cause);
+    log.push_back(step, time, event);
+  }
 }
 
 namespace {

@@ -19,7 +19,7 @@ public:
   Contacts contacts;
   OverlapMonitor overlapMonitor;
   MaterialTable materials{Material{}};
-  std::vector<RuptureEvent> ruptures;
+  Ruptures ruptures;
   Rng rng{0};
   std::string outputDir = "."; // run directory for recorders
 

@@ -234,11 +234,11 @@ namespace {
 void commitRuptures(std::size_t begin, std::size_t end, const std::uint32_t* __restrict bonds,
                     const Index* __restrict bi, const Index* __restrict bj,
                     const Vec3* __restrict x, std::uint8_t* __restrict intact,
-                    RuptureEvent* __restrict event, std::int64_t step, double time) {
+                    RuptureEvent* __restrict event) {
   for (std::size_t e = begin; e < end; ++e) {
     const std::uint32_t k = bonds[e];
     intact[k] = 0;
-    event[e] = RuptureEvent(step, time, k, 0.5 * (x[bi[k]] + x[bj[k]]), RuptureCause::Tension);
+    event[e] = RuptureEvent(k, 0.5 * (x[bi[k]] + x[bj[k]]), RuptureCause::Tension);
   }
 }
 } // namespace
@@ -292,13 +292,12 @@ void BondForce::step(Scene& s) {
       all.insert(all.end(), list.begin(), list.end());
   broken_ += all.size();
   fractureEnergy_ = addRuptureEnergies(fractureEnergy_, all, ranges);
-  const std::size_t first = s.ruptures.size();
-  s.ruptures.resize(first + all.size());
+  RuptureEvent* events = s.ruptures.append(all.size(), s.stepIndex, s.time);
   parallelRanges(
       all.size(),
       [&](std::size_t begin, std::size_t end) {
         commitRuptures(begin, end, all.data(), b.i.data(), b.j.data(), x.data(), b.intact.data(),
-                       s.ruptures.data() + first, s.stepIndex, s.time);
+                       events);
       },
       4096);
 }

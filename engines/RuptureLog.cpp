@@ -18,8 +18,8 @@ void RuptureLog::step(Scene& s) {
   for (; written_ < s.ruptures.size(); ++written_) {
     const RuptureEvent& e = s.ruptures[written_];
     std::snprintf(buf, sizeof buf, "%lld,%.17g,%u,%lld,%lld,%.17g,%.17g,%.17g,",
-                  static_cast<long long>(e.step), e.time, e.bond,
-                  static_cast<long long>(id[s.bonds.i[e.bond]]),
+                  static_cast<long long>(s.ruptures.step(written_)), s.ruptures.time(written_),
+                  e.bond, static_cast<long long>(id[s.bonds.i[e.bond]]),
                   static_cast<long long>(id[s.bonds.j[e.bond]]), e.midpoint.x(), e.midpoint.y(),
                   e.midpoint.z());
     file_->stream() << buf << ruptureCauseName(e.cause) << '\n';

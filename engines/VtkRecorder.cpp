@@ -332,7 +332,8 @@ void VtkRecorder::record(const Scene& scene) {
   if (bonds_ != BondMode::None) {
     s.b0 = bd.b0;
     s.breakStep.assign(bd.size(), -1); // -1 while intact; the rupture log has each break's step
-    for (const RuptureEvent& e : scene.ruptures) s.breakStep[e.bond] = e.step;
+    for (std::size_t e = 0; e < scene.ruptures.size(); ++e)
+      s.breakStep[scene.ruptures[e].bond] = scene.ruptures.step(e);
   }
   s.overlap.clear();
   if (scene.overlapMonitor.published) s.overlap = HertzValidity::perBody(scene); // docs/model.md §4

@@ -10,7 +10,7 @@ using namespace spall;
 namespace {
 struct Outcome {
   std::vector<Vec3> x, v;
-  std::vector<RuptureEvent> ruptures;
+  Ruptures ruptures;
 };
 
 Outcome run(int threads) {
@@ -50,7 +50,7 @@ TEST_CASE("1 and 2 threads give bitwise-identical positions, velocities and rupt
   REQUIRE(one.ruptures.size() == two.ruptures.size());
   for (std::size_t k = 0; k < one.ruptures.size(); ++k) {
     CHECK(one.ruptures[k].bond == two.ruptures[k].bond);
-    CHECK(one.ruptures[k].step == two.ruptures[k].step);
+    CHECK(one.ruptures.step(k) == two.ruptures.step(k));
     CHECK(std::memcmp(one.ruptures[k].midpoint.data(), two.ruptures[k].midpoint.data(),
                       sizeof(Vec3)) == 0);
   }

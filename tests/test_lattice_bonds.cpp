@@ -98,7 +98,7 @@ TEST_CASE("lattice and general bond paths run the same steps, ruptures included"
   REQUIRE(lat->ruptures.size() == gen->ruptures.size());
   for (std::size_t e = 0; e < lat->ruptures.size(); ++e) {
     CHECK(lat->ruptures[e].bond == gen->ruptures[e].bond);
-    CHECK(lat->ruptures[e].step == gen->ruptures[e].step);
+    CHECK(lat->ruptures.step(e) == gen->ruptures.step(e));
   }
   CHECK(lat->find<BondForce>()->broken() == gen->find<BondForce>()->broken());
   CHECK(lat->energy().potential.at("bond") ==

@@ -53,3 +53,19 @@ TEST_CASE("lattice and general paths commit the same mass rupture") {
   CHECK(lat->bonds.intact == gen->bonds.intact);
   CHECK(lat->find<BondForce>()->broken() == lat->ruptures.size());
 }
+
+TEST_CASE("Ruptures: each event reads the step and time of its commit") {
+  Ruptures log;
+  RuptureEvent* e = log.append(2, 3, 0.5);
+  e[0] = {7, Vec3::Zero(), RuptureCause::Tension}, e[1] = {9, Vec3::Ones(), RuptureCause::Tension};
+  log.append(0, 4, 0.75); // a step without ruptures leaves no commit
+  log.push_back(5, 1.0, {2, Vec3::Zero(), RuptureCause::Tension});
+  log.push_back(5, 1.0, {4, Vec3::Zero(), RuptureCause::Tension}); // the same commit
+  REQUIRE(log.size() == 4);
+  CHECK(log[1].bond == 9);
+  CHECK(log[1].midpoint == Vec3::Ones());
+  CHECK((log.step(0) == 3 && log.step(1) == 3 && log.step(2) == 5 && log.step(3) == 5));
+  CHECK((log.time(1) == 0.5 && log.time(3) == 1.0));
+  log.clear();
+  CHECK(log.empty());
+}

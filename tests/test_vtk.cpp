@@ -35,7 +35,7 @@ void buildCube(Scene& s) {
   for (auto [a, b] : {std::pair{0, 1}, {0, 2}, {1, 3}, {1, 5}, {2, 3}})
     s.bonds.add(a, b, (s.bodies.x[b] - s.bodies.x[a]).norm());
   s.bonds.intact[0] = 0;
-  s.ruptures.push_back({3, 0.0, 0, Vec3::Zero(), RuptureCause::Tension});
+  s.ruptures.push_back(3, 0.0, {0, Vec3::Zero(), RuptureCause::Tension});
 }
 
 // Index of the point with id `id` in a frame (points are sorted by id).
