@@ -135,27 +135,12 @@ sumBonds(int n, const double* __restrict x, const double* __restrict y, const do
   }
 }
 
-// Whether an intact bond from site i to site i + offset, i in [0, n), is past its rupture stretch
-// (BondForce::step's criterion u > delta, as s > held: engines/RuptureLimit.hpp). An OR over 64-bit
-// lanes of double comparisons (in this form; not with the bit as an integer): g++ 12 vectorises it
-// for AVX2 and AVX-512, not for SSE2 (-fopt-info-vec-missed: "no vectype").
-[[gnu::noinline, SPALL_VECTOR_CLONES]] bool
-pastDelta(int n, const double* __restrict x, const double* __restrict y, const double* __restrict z,
-          std::ptrdiff_t offset, const std::uint16_t* __restrict bits, int d, double held) {
-  std::uint64_t past = 0;
-  for (int i = 0; i < n; ++i) {
-    const double dx = x[i + offset] - x[i], dy = y[i + offset] - y[i], dz = z[i + offset] - z[i];
-    const double bit = static_cast<double>((bits[i] >> d) & 1u);
-    past |= bit * (dx * dx + dy * dy + dz * dz) > bit * held; // broken: 0 > 0 (or NaN), false
-  }
-  return past != 0;
-}
-
 // past[i] = the directions d whose intact bond from site i to site i + offset[d], i in [0, n), is
-// past its rupture stretch: pastDelta's comparison, so the commit finds the same bonds (a broken
-// bond's comparison is masked off by its bit instead of multiplied away). Blocks of 8 sites keep
-// their mask in a register over the 13 directions (as sumBonds): one pass per direction converted
-// each direction's 64-bit comparison lanes to 16 bits and merged them into past.
+// past its rupture stretch (BondForce::step's criterion u > delta, as s > held:
+// engines/RuptureLimit.hpp; a broken bond's comparison masked off by its bit). Blocks of 8 sites
+// keep their mask in a register over the 13 directions (as sumBonds): one pass per direction
+// converted each direction's 64-bit comparison lanes to 16 bits and merged them into past, and
+// streamed the plane's positions 13 times.
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
 markPastDelta(int n, const double* __restrict x, const double* __restrict y,
               const double* __restrict z, const std::ptrdiff_t* __restrict offset,
@@ -349,17 +334,19 @@ bool LatticeBonds::anyPastDelta(const Vec3* x) {
   scatter(x);
   const auto [nx, ny, nz] = cells_;
   const std::ptrdiff_t firstSite = row_ + 1, planeSites = row_ * (ny - 1) + nx;
-  std::vector<std::uint8_t> past(static_cast<std::size_t>(nz), 0); // per plane
+  std::vector<std::uint8_t> any(static_cast<std::size_t>(nz), 0); // per plane
   parallelFor(
-      past.size(),
+      any.size(),
       [&](std::size_t iz) {
         const std::ptrdiff_t s0 = static_cast<std::ptrdiff_t>(iz + 1) * plane_ + firstSite;
-        for (int d = 0; d < kForward && !past[iz]; ++d)
-          past[iz] = pastDelta(static_cast<int>(planeSites), xs_.data() + s0, ys_.data() + s0,
-                               zs_.data() + s0, offset_[d], intact_.data() + s0, d, held_[d]);
+        std::vector<std::uint16_t> past(static_cast<std::size_t>(planeSites));
+        markPastDelta(static_cast<int>(planeSites), xs_.data() + s0, ys_.data() + s0,
+                      zs_.data() + s0, offset_.data(), held_.data(), intact_.data() + s0,
+                      past.data());
+        any[iz] = countBits(static_cast<int>(planeSites), past.data()) > 0;
       },
       4);
-  return std::find(past.begin(), past.end(), 1) != past.end();
+  return std::find(any.begin(), any.end(), 1) != any.end();
 }
 
 void LatticeBonds::breakPastDelta(std::vector<std::uint32_t>& broken) {
