@@ -21,6 +21,9 @@
 //   BM_Rk4Step       Scene::step: collider, bond_force, hertz_law, local_damper, rk4
 //   BM_VerletStep    the same list with velocity_verlet instead of rk4
 //   BM_Rk4BreakOverIntact  the two RK4 steps alternately (49^3): the ratio of their medians
+//   BM_ColliderRebuild  Collider::rebuild of the 49^3 block (thrown:0), and of the same block with
+//                    every 10th particle thrown up to 1 mm from it (thrown:1; fragments flying off
+//                    after a fracture): the rebuild must not grow with the space they span
 //   BM_RuptureCommit BondForce::step alone (rupture search and commit) on BM_Rk4StepBreak's block
 //                    at its committed state: the rupture cost without the force passes
 //   BM_Rk4StepBreak  the RK4 step of a block stretched isotropically so that u = 0.8 delta_face
@@ -49,6 +52,7 @@
 #include "core/Rng.hpp"
 #include "core/Scene.hpp"
 #include "engines/BondForce.hpp"
+#include "engines/Collider.hpp"
 #include "engines/HertzLaw.hpp"
 #include <algorithm>
 #include <benchmark/benchmark.h>
@@ -75,7 +79,7 @@ constexpr double kNoise = 0.05;       // displacement amplitude per component, i
 constexpr double kSpeed = 0.5;        // velocity amplitude per component [m/s]
 constexpr double kBreakStretch = 0.8; // isotropic stretch of the breaking case: u_face / delta
 
-enum class Kind { Rk4, Verlet, Break };
+enum class Kind { Rk4, Verlet, Break, Thrown };
 
 const char* integratorOf(Kind k) {
   return k == Kind::Verlet ? "velocity_verlet" : "rk4";
@@ -109,6 +113,9 @@ void buildScene(Scene& s, LatticeReport& rep, int sites, Kind kind) {
     for (int k = 0; k < 3; ++k) x[k] += sym(kNoise * delta);
     for (int k = 0; k < 3; ++k) s.bodies.v[n][k] = sym(kSpeed);
   }
+  if (kind == Kind::Thrown) // every 10th particle up to 1 mm away (1e4 block sizes)
+    for (std::size_t n = 0; n < s.bodies.size(); n += 10)
+      for (int k = 0; k < 3; ++k) s.bodies.x[n][k] += sym(1e-3);
 
   Config cfg;
   for (const char* name :
@@ -338,6 +345,28 @@ void BM_Rk4BreakOverIntact(benchmark::State& st) {
   st.counters["breaking_over_intact"] = broken / intact; // of the medians
 }
 
+void BM_ColliderRebuild(benchmark::State& st) {
+  const int threads = static_cast<int>(st.range(1));
+  ThreadLimit limit(threads);
+  Fixture& fx = fixture(static_cast<int>(st.range(0)), st.range(2) ? Kind::Thrown : Kind::Rk4);
+  auto& collider = fx.engine<Collider>();
+  fx.restore();
+  double total = 0;
+  for (auto _ : st) {
+    perf().enable();
+    const auto t0 = Clock::now();
+    collider.rebuild(fx.scene);
+    const auto t1 = Clock::now();
+    perf().disable();
+    st.SetIterationTime(seconds(t0, t1));
+    total += seconds(t0, t1);
+  }
+  sizeCounters(st, fx, threads);
+  st.counters["ms_per_rebuild"] = 1e3 * total / static_cast<double>(st.iterations());
+  st.counters["candidates"] = static_cast<double>(fx.scene.contacts.size());
+  st.counters["occupied_cells"] = static_cast<double>(collider.occupiedCells());
+}
+
 // BondForce::step at the stretched block's committed state: the ruptures of BM_Rk4StepBreak's step
 // (those the positions after setup give), found and committed, without the force evaluations.
 void BM_RuptureCommit(benchmark::State& st) {
@@ -520,6 +549,13 @@ BENCHMARK(BM_Rk4BreakOverIntact)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2);
+BENCHMARK(BM_ColliderRebuild)
+    ->ArgNames({"sites", "threads", "thrown"})
+    ->ArgsProduct({{49}, {1, 2}, {0, 1}})
+    ->UseManualTime()
+    ->Repetitions(3)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
 BENCHMARK(BM_RuptureCommit)
     ->ArgNames({"sites", "threads"})
     ->Args({49, 1})
