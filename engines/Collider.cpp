@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 namespace spall {
@@ -66,32 +65,43 @@ void Collider::rebuild(Scene& s) {
     SpatialHash grid;
     grid.build(cells);
     occupiedCells_ = grid.occupiedCells(), tableSlots_ = grid.tableSlots();
-    // Two passes (count, then fill) so pairs come out ordered by i whatever the thread count:
-    // emit(p, j) for every candidate j > i of particle p, each range of particles with its own
-    // neighbourhood (the last particle's 27 cells: the next one is usually one cell further).
+    // One pass over chunks of particles, each listing its pairs (i, j) with j > i in particle
+    // order with its own neighbourhood (the last particle's 27 cells: the next one is usually one
+    // cell further), then the lists in chunk order: pairs ordered by i whatever the thread count.
+    // (A count pass and a fill pass looked up every neighbourhood twice: the lookups, random
+    // accesses into the hash table, are most of a rebuild.)
+    constexpr std::size_t kChunk = 256;
+    std::vector<std::vector<Index>> found((particles.size() + kChunk - 1) / kChunk);
     const double sk = skin_;
-    auto forCandidates = [&](auto&& emit) {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, particles.size(), 256),
-                        [&](const auto& range) {
-                          SpatialHash::Neighbourhood around(grid);
-                          for (std::size_t p = range.begin(); p != range.end(); ++p) {
-                            const Index i = particles[p];
-                            around.forEach(cells[p], [&](std::uint32_t m) {
-                              const Index j = particles[m];
-                              const double cut = b.r[i] + b.r[j] + sk;
-                              if (j > i && (b.x[j] - b.x[i]).squaredNorm() < cut * cut) emit(p, j);
-                            });
-                          }
-                        });
-    };
-    std::vector<std::uint32_t> count(particles.size() + 1, 0);
-    forCandidates([&](std::size_t p, Index) { ++count[p + 1]; });
-    for (std::size_t p = 0; p < particles.size(); ++p) count[p + 1] += count[p];
-    c.i.resize(count.back()), c.j.resize(count.back());
-    forCandidates([&](std::size_t p, Index j) { // count[p]: p's next pair
-      const std::uint32_t w = count[p]++;
-      c.i[w] = particles[p], c.j[w] = j;
-    });
+    parallelFor(
+        found.size(),
+        [&](std::size_t chunk) {
+          std::vector<Index>& pairs = found[chunk];
+          pairs.reserve(6 * kChunk); // a lattice: about 2.5 pairs per particle
+          SpatialHash::Neighbourhood around(grid);
+          const std::size_t end = std::min(particles.size(), (chunk + 1) * kChunk);
+          for (std::size_t p = chunk * kChunk; p < end; ++p) {
+            const Index i = particles[p];
+            around.forEach(cells[p], [&](std::uint32_t m) {
+              const Index j = particles[m];
+              const double cut = b.r[i] + b.r[j] + sk;
+              if (j > i && (b.x[j] - b.x[i]).squaredNorm() < cut * cut)
+                pairs.push_back(i), pairs.push_back(j);
+            });
+          }
+        },
+        1);
+    std::vector<std::size_t> at(found.size() + 1, 0); // each chunk's first pair
+    for (std::size_t k = 0; k < found.size(); ++k) at[k + 1] = at[k] + found[k].size() / 2;
+    c.i.resize(at.back()), c.j.resize(at.back());
+    parallelFor(
+        found.size(),
+        [&](std::size_t k) {
+          for (std::size_t q = 0; q < found[k].size() / 2; ++q)
+            c.i[at[k] + q] = found[k][2 * q], c.j[at[k] + q] = found[k][2 * q + 1];
+          std::vector<Index>().swap(found[k]);
+        },
+        1);
   }
   // Large bodies: a direct test against every other body (once per rebuild, O(N) each).
   for (Index t : tools)
