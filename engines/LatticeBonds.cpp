@@ -314,7 +314,8 @@ void LatticeBonds::readIntact(const Bonds& b) {
 
 std::size_t LatticeBonds::memoryBytes() const {
   std::size_t n = 4 * (site_.capacity() + bondStart_.capacity() + rowStart_.capacity()) +
-                  2 * (built_.capacity() + intact_.capacity()) +
+                  2 * (built_.capacity() + intact_.capacity() + past_.capacity()) +
+                  8 * pastCount_.capacity() +
                   8 * (xs_.capacity() + ys_.capacity() + zs_.capacity());
   for (const auto& w : window_) n += 8 * w.capacity();
   return n;
@@ -331,41 +332,31 @@ void LatticeBonds::scatter(const Vec3* x) {
 }
 
 bool LatticeBonds::anyPastDelta(const Vec3* x) {
+  // Per plane the past-delta bits of its sites and their count, kept for breakPastDelta.
   scatter(x);
   const auto [nx, ny, nz] = cells_;
   const std::ptrdiff_t firstSite = row_ + 1, planeSites = row_ * (ny - 1) + nx;
-  std::vector<std::uint8_t> any(static_cast<std::size_t>(nz), 0); // per plane
-  parallelFor(
-      any.size(),
-      [&](std::size_t iz) {
-        const std::ptrdiff_t s0 = static_cast<std::ptrdiff_t>(iz + 1) * plane_ + firstSite;
-        std::vector<std::uint16_t> past(static_cast<std::size_t>(planeSites));
-        markPastDelta(static_cast<int>(planeSites), xs_.data() + s0, ys_.data() + s0,
-                      zs_.data() + s0, offset_.data(), held_.data(), intact_.data() + s0,
-                      past.data());
-        any[iz] = countBits(static_cast<int>(planeSites), past.data()) > 0;
-      },
-      4);
-  return std::find(any.begin(), any.end(), 1) != any.end();
-}
-
-void LatticeBonds::breakPastDelta(std::vector<std::uint32_t>& broken) {
-  // Per plane the past-delta bits of its sites, one vectorised pass per direction, and their count;
-  // then each plane lists its bonds at its own place in broken (bodies in body order).
-  const auto [nx, ny, nz] = cells_;
-  const std::ptrdiff_t firstSite = row_ + 1, planeSites = row_ * (ny - 1) + nx;
-  std::vector<std::uint16_t> past(static_cast<std::size_t>(nz * planeSites));
-  std::vector<std::size_t> at(static_cast<std::size_t>(nz) + 1, 0); // each plane's first, in broken
+  past_.resize(static_cast<std::size_t>(nz * planeSites));
+  pastCount_.assign(static_cast<std::size_t>(nz) + 1, 0);
   parallelFor(
       static_cast<std::size_t>(nz),
       [&](std::size_t iz) {
         const std::ptrdiff_t s0 = static_cast<std::ptrdiff_t>(iz + 1) * plane_ + firstSite;
-        std::uint16_t* bits = past.data() + static_cast<std::ptrdiff_t>(iz) * planeSites;
+        std::uint16_t* bits = past_.data() + static_cast<std::ptrdiff_t>(iz) * planeSites;
         markPastDelta(static_cast<int>(planeSites), xs_.data() + s0, ys_.data() + s0,
                       zs_.data() + s0, offset_.data(), held_.data(), intact_.data() + s0, bits);
-        at[iz + 1] = countBits(static_cast<int>(planeSites), bits);
+        pastCount_[iz + 1] = countBits(static_cast<int>(planeSites), bits);
       },
-      1);
+      4);
+  return std::any_of(pastCount_.begin(), pastCount_.end(), [](std::size_t n) { return n > 0; });
+}
+
+void LatticeBonds::breakPastDelta(std::vector<std::uint32_t>& broken) {
+  // Each plane lists the bonds of anyPastDelta's bits at its own place in broken (bodies in body
+  // order).
+  const auto [nx, ny, nz] = cells_;
+  const std::ptrdiff_t firstSite = row_ + 1, planeSites = row_ * (ny - 1) + nx;
+  std::vector<std::size_t> at(pastCount_); // each plane's first, in broken
   at[0] = broken.size();
   std::partial_sum(at.begin(), at.end(), at.begin());
   broken.resize(at.back());
@@ -376,7 +367,7 @@ void LatticeBonds::breakPastDelta(std::vector<std::uint32_t>& broken) {
         const std::size_t rows = static_cast<std::size_t>(ny) * iz;
         listPastDelta(rowStart_[rows], rowStart_[rows + static_cast<std::size_t>(ny)], site_.data(),
                       bondStart_.data(), built_.data(),
-                      past.data() + static_cast<std::ptrdiff_t>(iz) * planeSites, s0,
+                      past_.data() + static_cast<std::ptrdiff_t>(iz) * planeSites, s0,
                       static_cast<std::uint32_t>(firstBond_), intact_.data(),
                       broken.data() + at[iz], broken.data() + at[iz + 1]);
       },

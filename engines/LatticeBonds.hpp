@@ -67,6 +67,8 @@ private:
   std::vector<std::uint32_t> rowStart_;  // first body of each (iy, iz) row, and the end
   std::vector<std::uint16_t> built_;     // per padded site: forward bonds built
   std::vector<std::uint16_t> intact_;    // per padded site: forward bonds intact
+  std::vector<std::uint16_t> past_;      // per in-plane site: anyPastDelta's past-delta bonds
+  std::vector<std::size_t> pastCount_;   // and their number per plane (from index 1)
   std::vector<double> xs_, ys_, zs_;     // positions per padded site (far where no body)
   tbb::enumerable_thread_specific<std::vector<double>> window_; // coefficients of two planes
 };
