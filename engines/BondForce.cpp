@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tbb/parallel_invoke.h>
 #include <tuple>
 
 namespace spall {
@@ -291,15 +292,19 @@ void BondForce::step(Scene& s) {
     else
       all.insert(all.end(), list.begin(), list.end());
   broken_ += all.size();
-  fractureEnergy_ = addRuptureEnergies(fractureEnergy_, all, ranges);
   RuptureEvent* events = s.ruptures.append(all.size(), s.stepIndex, s.time);
-  parallelRanges(
-      all.size(),
-      [&](std::size_t begin, std::size_t end) {
-        commitRuptures(begin, end, all.data(), b.i.data(), b.j.data(), x.data(), b.intact.data(),
-                       events);
-      },
-      4096);
+  // The serial sum (a chain of dependent additions, 15 % of a mass rupture's commit) beside the
+  // events: it reads only the bond list and the laws.
+  tbb::parallel_invoke([&] { fractureEnergy_ = addRuptureEnergies(fractureEnergy_, all, ranges); },
+                       [&] {
+                         parallelRanges(
+                             all.size(),
+                             [&](std::size_t begin, std::size_t end) {
+                               commitRuptures(begin, end, all.data(), b.i.data(), b.j.data(),
+                                              x.data(), b.intact.data(), events);
+                             },
+                             4096);
+                       });
 }
 
 double BondForce::addRuptureEnergies(
