@@ -41,9 +41,12 @@ void HertzLaw::setup(Scene& s) {
   // / 2 (Collider.hpp), so it has no overlap and gets coefficient -0, as a listed pair without
   // overlap does (except within the one step after a body passed skin / 2: there the list would
   // miss a real contact, the lattice pass has it).
-  faceTaker_ = nullptr;
+  // A second setup keeps what the first took (the bond force would refuse a second request but
+  // keep giving its blocks the contacts).
   indexed_ = {-1, 0};
   auto* bf = s.find<BondForce>();
+  if (faceTaker_ == bf) return;
+  faceTaker_ = nullptr;
   if (!plastic_.enabled() && bf &&
       bf->takeFaceContacts(s, [this, &s](Index i, Index j) { return lawOf(s, i, j); }))
     faceTaker_ = bf;

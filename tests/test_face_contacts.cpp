@@ -177,6 +177,18 @@ TEST_CASE("the lattice pass's face contacts give bitwise the forces of scalar co
   CHECK(std::memcmp(f.data(), ref.data(), f.size() * sizeof(Vec3)) == 0);
 }
 
+// No production path sets a scene up twice, but nothing forbids it: the contacts stay counted once.
+TEST_CASE("a second setup keeps the face contacts counted once") {
+  auto s = block(false, "collider bond_force hertz_law rk4");
+  const auto before = forces(*s);
+  const std::size_t evaluated = s->find<HertzLaw>()->evaluatedPairs();
+  s->setup();
+  const auto after = forces(*s);
+  CHECK(s->find<HertzLaw>()->evaluatedPairs() == evaluated);
+  REQUIRE(after.size() == before.size());
+  CHECK(std::memcmp(after.data(), before.data(), after.size() * sizeof(Vec3)) == 0);
+}
+
 TEST_CASE("face contacts stay with hertz_law without bond_force or with elastic_plastic") {
   for (const auto& [engines, extra] : {std::pair{"collider hertz_law rk4", ""},
                                        std::pair{"collider bond_force hertz_law rk4",
