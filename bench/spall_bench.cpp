@@ -9,15 +9,17 @@
 //
 // Timing: every benchmark uses manual time measured with steady_clock around exactly the work of
 // interest (UseManualTime), so state restores between iterations are not counted. The figures
-// (ns_per_bond, ns_per_contact, ms_per_step, ...) are plain counters computed from that time, so
+// (ns_per_bond, ms_per_step, ...) are plain counters computed from that time, so
 // their units are exactly what their names say. Arguments: sites per edge, TBB threads
 // (spall::ThreadLimit, created inside the benchmark function).
 //
 // Benchmarks (run them all with tools/bench.sh, which prints a table and the ratios):
 //   BM_Memory        resident memory of the 49^3 (or 106^3 = 1M-particle) scene with the RK4
 //                    engine list; tools/bench.sh runs each size in its own process (peak RSS)
-//   BM_BondForce     BondForce::addForces, one evaluation
-//   BM_HertzLaw      HertzLaw::addForces, one evaluation
+//   BM_BondForce     BondForce::addForces, one evaluation: the bonds and, on a lattice block, the
+//                    Hertz contacts of face neighbours (HertzLaw hands them to the bond pass)
+//   BM_HertzLaw      HertzLaw::addForces, one evaluation: the candidate pairs the bond pass does
+//                    not take (evaluated; none on these blocks, which have no tool)
 //   BM_Rk4Step       Scene::step: collider, bond_force, hertz_law, local_damper, rk4
 //   BM_VerletStep    the same list with velocity_verlet instead of rk4
 //   BM_Rk4BreakOverIntact  the two RK4 steps alternately (49^3): the ratio of their medians
@@ -262,8 +264,9 @@ void BM_HertzLaw(benchmark::State& st) {
   const double t = timeForceEngine<HertzLaw>(st, fx);
   st.counters["candidates"] = static_cast<double>(fx->scene.contacts.size());
   st.counters["overlapping"] = static_cast<double>(fx->overlapping);
-  st.counters["ns_per_candidate"] = 1e9 * t / static_cast<double>(fx->scene.contacts.size());
-  st.counters["ns_per_contact"] = 1e9 * t / static_cast<double>(fx->overlapping);
+  const auto evaluated = static_cast<double>(fx->engine<HertzLaw>().evaluatedPairs());
+  st.counters["evaluated"] = evaluated;
+  if (evaluated > 0) st.counters["ns_per_evaluated"] = 1e9 * t / evaluated;
 }
 
 // ---------------------------------------------------------------------------------------------

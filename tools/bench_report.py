@@ -88,9 +88,8 @@ def report(path, stat):
           f"start {load}; {stat} of the repetitions; raw JSON: {path}")
     sizes = sorted({s for (fam, s, _) in runs if s and fam != "BM_Memory"})
     rows = [
-        ("BondForce::addForces", "ns/bond", "BM_BondForce", "ns_per_bond"),
-        ("HertzLaw::addForces", "ns/candidate pair", "BM_HertzLaw", "ns_per_candidate"),
-        ("HertzLaw::addForces", "ns/overlapping contact", "BM_HertzLaw", "ns_per_contact"),
+        ("bonds + face contacts", "ns/bond", "BM_BondForce", "ns_per_bond"),
+        ("HertzLaw, other pairs", "ns/evaluated pair", "BM_HertzLaw", "ns_per_evaluated"),
         ("RK4 step", "ms/step", "BM_Rk4Step", "ms_per_step"),
         ("RK4 step", "ns/particle-step", "BM_Rk4Step", "ns_per_particle_step"),
         ("Verlet step", "ms/step", "BM_VerletStep", "ms_per_step"),
@@ -129,8 +128,12 @@ def report(path, stat):
                   f"RK4/Verlet = {fmt(ratio(intact, verlet))}")
     for s in sizes:
         c, o = get("BM_HertzLaw", s, 1, "candidates"), get("BM_HertzLaw", s, 1, "overlapping")
+        e = get("BM_HertzLaw", s, 1, "evaluated")
         if c:
-            print(f"  {s}^3: {fmt(c)} candidate pairs, {fmt(o)} overlapping ({100 * o / c:.0f} %)")
+            rest = "" if e is None else (f", {fmt(e)} evaluated by hertz_law (the rest, face "
+                                         "neighbours, in the bond pass)")
+            print(f"  {s}^3: {fmt(c)} candidate pairs, {fmt(o)} overlapping ({100 * o / c:.0f} %)"
+                  f"{rest}")
 
     rss = data.get("peak_rss_kB", {})
     for s in (49, 106):
