@@ -228,7 +228,7 @@ bool LatticeBonds::setup(const Scene& s, const BondLattice& block,
   firstBond_ = block.firstBond;
   bondCount_ = block.bonds;
   row_ = nx + 2;
-  plane_ = row_ * (ny + 2);
+  plane_ = (row_ * (ny + 2) + 7) / 8 * 8; // each plane starts on a cache line (addForces)
   const std::size_t padded = static_cast<std::size_t>(plane_) * (nz + 2);
   int d = 0; // the forward directions in build order (core/Microstructure.cpp)
   for (int dz = 0; dz <= 1; ++dz)
@@ -389,8 +389,11 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
   // Coefficients do not depend on the split, so neither do the forces: slabs follow the threads.
   // Per plane only the sites from row 0 to row ny - 1 are computed: the halo rows before and after
   // them, and the halo plane below the block, hold only bonds without a body, F / |d| = 0 (the
-  // rows stay as the window was allocated, zero; the plane is zero-filled).
-  const std::ptrdiff_t firstSite = row + 1, planeSites = row * (ny - 1) + nx;
+  // rows stay as the window was allocated, zero; the plane is zero-filled). The coefficient loops
+  // start lead <= 7 halo sites earlier, on a cache line (plane is a multiple of 8 sites, the arrays
+  // 64-byte aligned, 0.9x time): those slots are 0 where the other end is a body, the only ones a
+  // body's sum reads.
+  const std::ptrdiff_t firstSite = row + 1, planeSites = row * (ny - 1) + nx, lead = firstSite % 8;
   const int slabs = std::min(nz, 2 * ThreadLimit::active());
   parallelFor(
       static_cast<std::size_t>(slabs),
@@ -398,7 +401,7 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
         const int z0 = static_cast<int>(nz * slab / slabs),
                   z1 = static_cast<int>(nz * (slab + 1) / slabs);
         // [plane parity][direction][in-plane site], then the plane's sums fx, fy, fz
-        std::vector<double>& window = window_.local();
+        AlignedVector<double>& window = window_.local();
         window.resize(static_cast<std::size_t>((2 * kForward + 3) * plane));
         auto coefOf = [&](std::ptrdiff_t zPadded, int d) {
           return window.data() + ((zPadded & 1) * kForward + d) * plane;
@@ -411,11 +414,11 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
             if (Z == z0 && !dz_[d])
               continue; // the plane above reads only the bonds that reach it
             else if (Z == 0)
-              std::fill_n(coefOf(Z, d) + firstSite, planeSites, 0.0);
+              std::fill_n(coefOf(Z, d) + firstSite - lead, planeSites + lead, 0.0);
             else
-              bondCoefficients(static_cast<int>(planeSites), xs + s0, ys + s0, zs + s0, offset_[d],
-                               bits + s0, d, law_[d], b0_[d], face[d] ? &contact_ : nullptr,
-                               coefOf(Z, d) + firstSite);
+              bondCoefficients(static_cast<int>(planeSites + lead), xs + s0 - lead, ys + s0 - lead,
+                               zs + s0 - lead, offset_[d], bits + s0 - lead, d, law_[d], b0_[d],
+                               face[d] ? &contact_ : nullptr, coefOf(Z, d) + firstSite - lead);
           if (Z == z0) continue;
           // All sites from the plane's first to its last, the halo columns between its rows
           // included (their sums are not read). Ascending bond index per site: bonds from

@@ -8,6 +8,7 @@
 // bitwise the same forces, for any thread count, without atomics.
 // On request (BondForce::takeFaceContacts) the pass also adds the Hertz contacts between face
 // neighbour sites, each pair's coefficient added to its face bond's, instead of HertzLaw's pass.
+#include "core/AlignedVector.hpp"
 #include "core/Bonds.hpp"
 #include "engines/BondLaw.hpp"
 #include "engines/HertzContact.hpp"
@@ -53,7 +54,7 @@ private:
   void scatter(const Vec3* x);                  // positions onto the site grid
   bool isFace(std::ptrdiff_t siteOffset) const; // between face neighbour sites
   std::array<int, 3> cells_{};
-  std::ptrdiff_t row_ = 0, plane_ = 0;                   // padded row and plane lengths
+  std::ptrdiff_t row_ = 0, plane_ = 0; // padded row and plane lengths (plane_ a multiple of 8)
   std::array<std::ptrdiff_t, kForward> offset_{}, dz_{}; // forward neighbour: site offset, dz
   std::array<BondLaw, kForward> law_{};
   std::array<double, kForward> b0_{};
@@ -69,8 +70,8 @@ private:
   std::vector<std::uint16_t> intact_;    // per padded site: forward bonds intact
   std::vector<std::uint16_t> past_;      // per in-plane site: anyPastDelta's past-delta bonds
   std::vector<std::size_t> pastCount_;   // and their number per plane (from index 1)
-  std::vector<double> xs_, ys_, zs_;     // positions per padded site (far where no body)
-  tbb::enumerable_thread_specific<std::vector<double>> window_; // coefficients of two planes
+  AlignedVector<double> xs_, ys_, zs_;   // positions per padded site (far where no body)
+  tbb::enumerable_thread_specific<AlignedVector<double>> window_; // coefficients of two planes
 };
 
 } // namespace spall
