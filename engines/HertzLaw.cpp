@@ -61,16 +61,19 @@ void HertzLaw::reportSummary(const Scene&, std::map<std::string, std::string>& o
   plastic_.reportSummary(out);
 }
 
-double HertzLaw::eStar(const Scene& s, std::size_t p) const {
+double HertzLaw::eStar(const Scene& s, Index i, Index j) const {
   const auto& mat = s.bodies.material;
-  return eStarTable_[mat[s.contacts.i[p]] * nMat_ + mat[s.contacts.j[p]]];
+  return eStarTable_[mat[i] * nMat_ + mat[j]];
+}
+
+double HertzLaw::eStar(const Scene& s, std::size_t p) const {
+  return eStar(s, s.contacts.i[p], s.contacts.j[p]);
 }
 
 ContactLaw HertzLaw::lawOf(const Scene& s, Index i, Index j) const {
   const auto& b = s.bodies;
   const double ri = b.r[i], rj = b.r[j], rStar = ri * rj / (ri + rj);
-  const double eStar = eStarTable_[b.material[i] * nMat_ + b.material[j]];
-  return {ri + rj, 4.0 / 3.0 * eStar * std::sqrt(rStar)}; // eq. 4.6
+  return {ri + rj, 4.0 / 3.0 * eStar(s, i, j) * std::sqrt(rStar)}; // eq. 4.6
 }
 
 namespace {

@@ -60,7 +60,8 @@ public:
 
 private:
   ContactLaw lawOf(const Scene& s, Index i, Index j) const; // eq. 4.6 of bodies i and j
-  double eStar(const Scene& s, std::size_t pair) const;
+  double eStar(const Scene& s, Index i, Index j) const;     // of bodies i and j
+  double eStar(const Scene& s, std::size_t pair) const;     // of a candidate pair
   // laws_, lawOf_, gather_ or rest_ for the current contact list (if it changed since the last
   // call).
   void indexContacts(const Scene& s);
