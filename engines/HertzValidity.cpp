@@ -3,6 +3,7 @@
 #include "core/Parallel.hpp"
 #include "core/Scene.hpp"
 #include "core/VectorClones.hpp"
+#include "engines/BondLaw.hpp"
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -23,7 +24,7 @@ struct Best {
 // d / R* of a pair from the offset of its centres and its radii, 0 without overlap (clamped, not
 // branched; also 0 for NaN): overlapRatio's operations for an overlapping pair, in every path.
 inline double ratioOf(double dx, double dy, double dz, double ri, double rj) {
-  const double reach = ri + rj, d = reach - std::sqrt(dx * dx + dy * dy + dz * dz);
+  const double reach = ri + rj, d = reach - bondLength(dx, dy, dz); // HertzLaw's |d|
   return blend(d > 0, d, 0.0) * reach / (ri * rj);
 }
 
