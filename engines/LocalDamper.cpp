@@ -13,6 +13,12 @@ namespace {
 constexpr std::size_t kBlock = 2048; // bodies per reduce leaf (the power sum's order)
 constexpr std::size_t kChunk = 512;  // bodies per damp or dampAll call
 
+// F_D of one component: -alpha sign(v) |F| (docs/model.md §5, thesis eq. 4.18), branch-free.
+[[gnu::always_inline]] inline double dampingForce(double alpha, double v, double f) {
+  const double sign = static_cast<double>(v > 0) - static_cast<double>(v < 0);
+  return -alpha * sign * std::abs(f);
+}
+
 // For the bodies [0, n): f += F_D, power[i] = F_D . v of body i (0 if undamped), F_D,k = -alpha
 // sign(v_k) |F_k| on the damped components (damped[group[i]] = 1 and k not blocked), 0 on the
 // others. Operation for operation the former scalar loop (F_D . v left to right, as Eigen's dot),
@@ -30,9 +36,8 @@ damp(std::size_t n, double alpha, const double* __restrict damped, const GroupId
 #pragma GCC unroll 3
     for (unsigned k = 0; k < 3; ++k) {
       const double vk = v[3 * i + k], fk = f[3 * i + k];
-      const double sign = static_cast<double>(vk > 0) - static_cast<double>(vk < 0);
       const bool active = ((blockedBits >> k) & 1u) == 0 && on != 0;
-      const double fd = blend(active, -alpha * sign * std::abs(fk), 0.0);
+      const double fd = blend(active, dampingForce(alpha, vk, fk), 0.0);
       f[3 * i + k] = blend(on != 0, fk + fd, fk);
       p = k == 0 ? fd * vk : p + fd * vk;
     }
@@ -59,8 +64,7 @@ damp(std::size_t n, double alpha, const double* __restrict damped, const GroupId
                                                     double* __restrict f, double* __restrict prod) {
   for (std::size_t j = 0; j < n3; ++j) {
     const double vk = v[j], fk = f[j];
-    const double sign = static_cast<double>(vk > 0) - static_cast<double>(vk < 0);
-    const double fd = -alpha * sign * std::abs(fk);
+    const double fd = dampingForce(alpha, vk, fk);
     f[j] = fk + fd;
     prod[j] = fd * vk;
   }
