@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <tbb/parallel_invoke.h>
 #include <tuple>
 
@@ -34,6 +35,28 @@ const char* bondClass(double b0, double diameter) {
   if (n >= 1 && n <= 3 && std::abs(q - n) < 1e-6)
     return n == 1 ? "face" : n == 2 ? "edge" : "corner";
   return "other";
+}
+
+// Refuses a law the doubles cannot carry (at setup, instead of a run that stops unstable or breaks
+// every bond at once): a constant past their range, or a rupture stretch below 1e-8 of the bond's
+// length. u = |d| - b0 is a difference of positions that carry 16 digits, so such a delta keeps
+// fewer than 8 digits of the sine law, and none far below. For pair_distance (eq. 4.12) that
+// is E above pi^2 gamma / (2 b0 1e-16), 6e23 Pa for YSZ at b0 = 116 nm (no solid is stiffer
+// than 1.2e12 Pa); a very stiff tool has no bonds and is not concerned.
+void refuseUnresolvable(const BondLaw& l, double b0, std::int32_t id, const Material& m) {
+  const bool finite = std::isfinite(l.aSigma) && std::isfinite(l.delta) && std::isfinite(l.k0);
+  if (finite && l.delta >= 1e-8 * b0) return;
+  std::ostringstream o;
+  o << "bond_force: the bonds of material " << id << " (" << m.name << ") of length " << b0
+    << " m have ";
+  if (!finite)
+    o << "constants beyond the range of doubles (A_B sigma* = " << l.aSigma
+      << " N, delta = " << l.delta << " m, k0 = " << l.k0 << " N/m)";
+  else
+    o << "a rupture stretch delta = " << l.delta
+      << " m, below 1e-8 of their length (the positions cannot resolve it)";
+  o << ": check material." << id << ".E, gamma and lambda (docs/model.md §3)";
+  throw ConfigError(o.str());
 }
 } // namespace
 
@@ -97,7 +120,10 @@ void BondForce::setup(Scene& s) {
     const Material& mj = s.material(bd.material[b.j[k]]);
     const BondLaw li = bondLawFor(reading_, area, mi, b.b0[k]);
     const BondLaw lj = bondLawFor(reading_, area, mj, b.b0[k]);
-    const BondLaw& weaker = li.aSigma <= lj.aSigma ? li : lj;
+    const bool iWeaker = li.aSigma <= lj.aSigma;
+    const BondLaw& weaker = iWeaker ? li : lj;
+    const std::int32_t id = bd.material[iWeaker ? b.i[k] : b.j[k]];
+    refuseUnresolvable(weaker, b.b0[k], id, s.material(id));
     const auto key = std::make_tuple(area, weaker.aSigma, weaker.delta, weaker.k0);
     auto [it, fresh] = index.emplace(key, static_cast<std::uint32_t>(laws_.size()));
     if (fresh) laws_.push_back(weaker);
