@@ -3,10 +3,19 @@
 #include "core/Json.hpp"
 #include "core/Scene.hpp"
 #include "core/Stability.hpp"
+#include <bit>
 #include <cmath>
 #include <sstream>
 
 namespace spall {
+
+[[gnu::noinline, SPALL_VECTOR_CLONES]] bool oneFreeMass(std::size_t n, const double* __restrict m,
+                                                        const std::uint8_t* __restrict blocked) {
+  const auto m0 = std::bit_cast<std::uint64_t>(m[0]);
+  std::uint64_t off = 0;
+  for (std::size_t i = 0; i < n; ++i) off |= (std::bit_cast<std::uint64_t>(m[i]) ^ m0) | blocked[i];
+  return off == 0;
+}
 
 Integrator::Integrator(Params& p)
     : dtGiven_(p.realOrAuto("dt", Range::positive(), "time step [s], or auto (safety * dt_crit)")),

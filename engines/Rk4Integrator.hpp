@@ -13,6 +13,7 @@ public:
 
 private:
   std::vector<Vec3> xt_, vt_, dx_, dv_, f_; // stage state, weighted slope sums, stage force
+  BodyChunks chunks_;                       // refreshed by stage 0
 };
 
 } // namespace spall

@@ -7,29 +7,35 @@
 namespace spall {
 
 namespace {
-// v += half a over the bodies [0, n) (arrays of 3 n doubles), then with Drift x += h v: a free
-// function over restrict pointers, so that g++ vectorises it (core/VectorClones.hpp).
-template <bool Drift>
+// v += half a over the bodies [0, n) (arrays of 3 n doubles), then with Drift x += h v; Flat: the
+// bodies share the mass m[0] and have no blocked component, so the loop runs over the 3 n
+// components alone (BodyChunks), with the same operations. A free function over restrict
+// pointers, so that g++ vectorises it (core/VectorClones.hpp).
+template <bool Drift, bool Flat>
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
 kick(std::size_t n, double half, double h, const double* __restrict f, const double* __restrict m,
      const std::uint8_t* __restrict blocked, double* __restrict v, double* __restrict x) {
-  for (std::size_t i = 0; i < n; ++i)
+  auto update = [&](std::size_t j, double a) {
+    v[j] += half * a;
+    if constexpr (Drift) x[j] += h * v[j];
+  };
+  if constexpr (Flat) {
+    const double mass = m[0];
+    for (std::size_t j = 0; j < 3 * n; ++j) update(j, f[j] / mass);
+  } else
+    for (std::size_t i = 0; i < n; ++i)
 #pragma GCC unroll 3
-    for (unsigned k = 0; k < 3; ++k) {
-      const std::size_t j = 3 * i + k;
-      v[j] += half * acceleration(f[j], m[i], blocked[i], k);
-      if constexpr (Drift) x[j] += h * v[j];
-    }
+      for (unsigned k = 0; k < 3; ++k)
+        update(3 * i + k, acceleration(f[3 * i + k], m[i], blocked[i], k));
 }
 
-template <bool Drift> void kickAll(Bodies& b, double h, const std::vector<Vec3>& f) {
-  parallelRanges(
-      b.size(),
-      [&](std::size_t i, std::size_t end) {
-        kick<Drift>(end - i, 0.5 * h, h, f[i].data(), &b.m[i], &b.blocked[i], b.v[i].data(),
-                    b.x[i].data());
-      },
-      2048);
+// refresh: the step's first loop (BodyChunks::forEach).
+template <bool Drift>
+void kickAll(Bodies& b, BodyChunks& chunks, double h, const std::vector<Vec3>& f) {
+  chunks.forEach(b, Drift, [&](std::size_t i, std::size_t n, bool flat) {
+    (flat ? kick<Drift, true> : kick<Drift, false>)(n, 0.5 * h, h, f[i].data(), &b.m[i],
+                                                    &b.blocked[i], b.v[i].data(), b.x[i].data());
+  });
 }
 } // namespace
 
@@ -42,11 +48,11 @@ void VelocityVerlet::step(Scene& s) {
   Bodies& b = s.bodies;
   const double h = s.dt;
   b.f.swap(f_); // the output force; f_ is overwritten by the evaluation below
-  kickAll<true>(b, h, b.f);
+  kickAll<true>(b, chunks_, h, b.f);
   s.evaluateForces(State{b.x.data(), b.v.data(), s.time + h}, f_);
   // The evaluation sees v_{n+1/2}, so weight h gives the midpoint rule: F.v_{n+1/2} h = F.dx.
   s.acceptEvaluation(h);
-  kickAll<false>(b, h, f_);
+  kickAll<false>(b, chunks_, h, f_);
 }
 
 SPALL_REGISTER_ENGINE(VelocityVerlet, "velocity_verlet",

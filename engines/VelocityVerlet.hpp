@@ -16,6 +16,7 @@ public:
 
 private:
   std::vector<Vec3> f_; // force at the current committed state
+  BodyChunks chunks_;   // refreshed by the first kick
 };
 
 } // namespace spall

@@ -14,6 +14,7 @@ add_executable(test_core
   ${CMAKE_CURRENT_LIST_DIR}/test_energy_guard.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_face_contacts.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_hertz.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_integrator_loops.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_lattice_bonds.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_lattice_elasticity.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_mass_rupture.cpp
