@@ -30,60 +30,98 @@ constexpr double kFar = 1e100;
   return intact * law.force(len - b0) / len;
 }
 
-// coef[i] = coefficient(|d|, intact bit) of the bond from site i to site i + offset, for the
-// sites [0, n) of a plane (bondCoefficients). In chunks of sites, each loop iteration computes a
-// slot's law and division and the square root of the slot one chunk ahead: two short independent
-// chains, so the divider (square roots and divisions) and the other units work at once. In one
-// loop per slot, a slot's chain (square root, sine, division) was too long for the out-of-order
-// window to overlap enough slots.
+// What one step of planeCoefficients measures: the direction d (site offset) of a tile of sites.
+struct Tile {
+  const double *x, *y, *z;
+  std::ptrdiff_t offset;
+  const std::uint16_t* bits;
+  int d;
+};
+
+// One step of planeCoefficients: coef[i] = coefficient(len[i], intact[i]) for i in [0, m) and
+// the next tile's lengths and bits, [0, mn), into lenAhead, intactAhead, in one loop: a slot's law
+// and division beside another slot's square root, two short independent chains, so that the
+// divider (square roots and divisions) and the other units work at once (in one loop per slot, a
+// slot's chain, square root, sine, division, was too long for the out-of-order window).
 template <class Coefficient>
 [[gnu::always_inline]] inline void
-coefficientLoop(int n, const double* __restrict x, const double* __restrict y,
+coefficientLoop(int m, int mn, const double* __restrict x, const double* __restrict y,
                 const double* __restrict z, std::ptrdiff_t offset,
-                const std::uint16_t* __restrict bits, int d, Coefficient coefficient,
-                double* __restrict coef) {
-  constexpr int kChunk = 256;
-  double len0[kChunk], intact0[kChunk], len1[kChunk], intact1[kChunk];
-  double *len = len0, *intact = intact0, *lenAhead = len1, *intactAhead = intact1;
-  for (int i = 0; i < std::min(kChunk, n); ++i)
-    measure(x, y, z, offset, bits, d, i, len[i], intact[i]);
-  for (int c = 0; c < n; c += kChunk) {
-    const int m = std::min(kChunk, n - c), ahead = std::clamp(n - c - kChunk, 0, kChunk);
-    const int next = c + kChunk;
-    int i = 0;
-    for (; i < ahead; ++i) {
-      measure(x + next, y + next, z + next, offset, bits + next, d, i, lenAhead[i], intactAhead[i]);
-      coef[c + i] = coefficient(len[i], intact[i]);
-    }
-    for (; i < m; ++i) coef[c + i] = coefficient(len[i], intact[i]);
-    std::swap(len, lenAhead), std::swap(intact, intactAhead);
+                const std::uint16_t* __restrict bits, int d, double* __restrict lenAhead,
+                double* __restrict intactAhead, const double* __restrict len,
+                const double* __restrict intact, Coefficient coefficient, double* __restrict coef) {
+  const int both = std::min(m, mn);
+  for (int i = 0; i < both; ++i) {
+    measure(x, y, z, offset, bits, d, i, lenAhead[i], intactAhead[i]);
+    coef[i] = coefficient(len[i], intact[i]);
   }
+  for (int i = both; i < m; ++i) coef[i] = coefficient(len[i], intact[i]);
+  for (int i = both; i < mn; ++i) measure(x, y, z, offset, bits, d, i, lenAhead[i], intactAhead[i]);
 }
 
-// coef[i] = intact F(u) / |d| of the bond from site i to site i + offset, for the sites [0, n) of
-// a plane: the force on i is coef (x_j - x_i). The arithmetic is the general path's
-// (BondForce.cpp bondCoefficients) operation for operation. With a contact law (a face direction
-// of a block that takes its face contacts), plus the pair's Hertz coefficient, HertzLaw's to the
-// bit (engines/HertzContact.hpp: the same |d|). A free function over restrict pointers kept out of
+// coefficientLoop with coefficient(len, intact) = intact F(u) / |d| of the direction's law: the
+// force on i is coef (x_j - x_i). The arithmetic is the general path's (BondForce.cpp
+// bondCoefficients) operation for operation. With a contact law (a face direction of a block that
+// takes its face contacts), plus the pair's Hertz coefficient, HertzLaw's to the bit
+// (engines/HertzContact.hpp: the same |d|). A free function over restrict pointers kept out of
 // line, so that g++ 12 vectorises it (structure of arrays, contiguous loads), at the CPU's vector
 // width (core/VectorClones.hpp). Two sites without a body give 0 / 0: only sites without a body
 // read that coefficient.
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
-bondCoefficients(int n, const double* __restrict x, const double* __restrict y,
+bondCoefficients(int m, int mn, const double* __restrict x, const double* __restrict y,
                  const double* __restrict z, std::ptrdiff_t offset,
-                 const std::uint16_t* __restrict bits, int d, BondLaw law, double b0,
-                 const ContactLaw* contact, double* __restrict coef) {
+                 const std::uint16_t* __restrict bits, int d, double* __restrict lenAhead,
+                 double* __restrict intactAhead, const double* __restrict len,
+                 const double* __restrict intact, BondLaw law, double b0, const ContactLaw* contact,
+                 double* __restrict coef) {
   if (contact)
     coefficientLoop(
-        n, x, y, z, offset, bits, d,
-        [&, c = *contact](double len, double intact) {
-          return coefficient(law, b0, len, intact) + hertzCoefficient(len, c.reach, c.coef);
+        m, mn, x, y, z, offset, bits, d, lenAhead, intactAhead, len, intact,
+        [&, c = *contact](double l, double in) {
+          return coefficient(law, b0, l, in) + hertzCoefficient(l, c.reach, c.coef);
         },
         coef);
   else
     coefficientLoop(
-        n, x, y, z, offset, bits, d,
-        [&](double len, double intact) { return coefficient(law, b0, len, intact); }, coef);
+        m, mn, x, y, z, offset, bits, d, lenAhead, intactAhead, len, intact,
+        [&](double l, double in) { return coefficient(law, b0, l, in); }, coef);
+}
+
+// coef[d][i] = bondCoefficients' coefficient of the bond from site i to site i + offset[d], for
+// the sites [0, n) of a plane and the directions d in the bit set dirs; contact[d] the face
+// contact law of direction d or null. In tiles of sites, per tile all directions (a tile's
+// positions stay in L1), the next step's lengths measured beside the current step's coefficients
+// across the tiles and directions (one pipeline per plane: per direction it would start and drain
+// 13 times).
+void planeCoefficients(int n, const double* x, const double* y, const double* z,
+                       const std::ptrdiff_t* offset, const std::uint16_t* bits, unsigned dirs,
+                       const BondLaw* law, const double* b0, const ContactLaw* const* contact,
+                       double* const* coef) {
+  constexpr int kTile = 256; // 128 and 384 were slower
+  alignas(64) double buffers[4][kTile];
+  double *len = buffers[0], *intact = buffers[1], *lenAhead = buffers[2], *intactAhead = buffers[3];
+  std::array<int, LatticeBonds::kForward> order;
+  int directions = 0;
+  for (int d = 0; d < LatticeBonds::kForward; ++d)
+    if ((dirs >> d) & 1u) order[directions++] = d;
+  const int steps = (n + kTile - 1) / kTile * directions;
+  auto tile = [&](int k, int& m) { // step k: tile k / directions, direction order[k % directions]
+    const int first = k / directions * kTile, d = order[k % directions];
+    m = k < steps ? std::min(kTile, n - first) : 0;
+    return Tile{x + first, y + first, z + first, offset[d], bits + first, d};
+  };
+  int m;
+  Tile t = tile(0, m);
+  for (int i = 0; i < m; ++i) measure(t.x, t.y, t.z, t.offset, t.bits, t.d, i, len[i], intact[i]);
+  for (int k = 0; k < steps; ++k) {
+    int mn;
+    const Tile next = tile(k + 1, mn);
+    bondCoefficients(m, mn, next.x, next.y, next.z, next.offset, next.bits, next.d, lenAhead,
+                     intactAhead, len, intact, law[t.d], b0[t.d], contact[t.d],
+                     coef[t.d] + (t.x - x));
+    std::swap(len, lenAhead), std::swap(intact, intactAhead);
+    t = next, m = mn;
+  }
 }
 
 // Eight doubles as one value (a GCC vector: one zmm register, or two ymm / four xmm in the narrower
@@ -381,8 +419,12 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
   const std::uint16_t* bits = intact_.data();
   const std::uint32_t* site = site_.data();
   const std::ptrdiff_t plane = plane_, row = row_;
-  std::array<bool, kForward> face{}; // the directions whose coefficients add the contacts
-  for (int d = 0; d < kForward; ++d) face[d] = contacts_ && isFace(offset_[d]);
+  std::array<const ContactLaw*, kForward> contact{}; // of the directions that add the contacts
+  unsigned upward = 0;                               // the directions that reach the plane above
+  for (int d = 0; d < kForward; ++d) {
+    if (contacts_ && isFace(offset_[d])) contact[d] = &contact_;
+    if (dz_[d]) upward |= 1u << d;
+  }
   // Slabs of planes: each computes the coefficients of its planes and those of the plane below
   // that reach up into the slab (every bond once, those twice), two planes at a time, then sums
   // its sites' bonds.
@@ -410,15 +452,18 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
         double *fy = fx + plane, *fz = fy + plane;
         for (std::ptrdiff_t Z = z0; Z <= z1; ++Z) { // padded plane Z holds iz = Z - 1
           const std::ptrdiff_t s0 = Z * plane + firstSite;
-          for (int d = 0; d < kForward; ++d)
-            if (Z == z0 && !dz_[d])
-              continue; // the plane above reads only the bonds that reach it
-            else if (Z == 0)
-              std::fill_n(coefOf(Z, d) + firstSite - lead, planeSites + lead, 0.0);
-            else
-              bondCoefficients(static_cast<int>(planeSites + lead), xs + s0 - lead, ys + s0 - lead,
-                               zs + s0 - lead, offset_[d], bits + s0 - lead, d, law_[d], b0_[d],
-                               face[d] ? &contact_ : nullptr, coefOf(Z, d) + firstSite - lead);
+          // The plane above reads only the bonds that reach it.
+          const unsigned dirs = Z == z0 ? upward : (1u << kForward) - 1;
+          std::array<double*, kForward> out;
+          for (int d = 0; d < kForward; ++d) out[d] = coefOf(Z, d) + firstSite - lead;
+          if (Z == 0) {
+            for (int d = 0; d < kForward; ++d)
+              if ((dirs >> d) & 1u) std::fill_n(out[d], planeSites + lead, 0.0);
+          } else {
+            planeCoefficients(static_cast<int>(planeSites + lead), xs + s0 - lead, ys + s0 - lead,
+                              zs + s0 - lead, offset_.data(), bits + s0 - lead, dirs, law_.data(),
+                              b0_.data(), contact.data(), out.data());
+          }
           if (Z == z0) continue;
           // All sites from the plane's first to its last, the halo columns between its rows
           // included (their sums are not read). Ascending bond index per site: bonds from
