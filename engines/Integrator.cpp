@@ -9,12 +9,20 @@
 
 namespace spall {
 
-[[gnu::noinline, SPALL_VECTOR_CLONES]] bool oneFreeMass(std::size_t n, const double* __restrict m,
-                                                        const std::uint8_t* __restrict blocked) {
+[[gnu::noinline, SPALL_VECTOR_CLONES]] Layout chunkLayout(std::size_t n, const double* __restrict m,
+                                                          const std::uint8_t* __restrict blocked,
+                                                          std::uint8_t* __restrict blocked3) {
   const auto m0 = std::bit_cast<std::uint64_t>(m[0]);
-  std::uint64_t off = 0;
-  for (std::size_t i = 0; i < n; ++i) off |= (std::bit_cast<std::uint64_t>(m[i]) ^ m0) | blocked[i];
-  return off == 0;
+  std::uint64_t otherMass = 0;
+  unsigned anyBlocked = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    otherMass |= std::bit_cast<std::uint64_t>(m[i]) ^ m0, anyBlocked |= blocked[i];
+  if (otherMass != 0) return Layout::PerBody;
+  if (anyBlocked == 0) return Layout::Flat;
+  for (std::size_t i = 0; i < n; ++i)
+    for (unsigned k = 0; k < 3; ++k)
+      blocked3[3 * i + k] = static_cast<std::uint8_t>((blocked[i] >> k) & 1u);
+  return Layout::FlatBlocked;
 }
 
 Integrator::Integrator(Params& p)

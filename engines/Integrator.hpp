@@ -18,36 +18,55 @@ inline double acceleration(double f, double m, std::uint8_t blocked, unsigned k)
   return blend((blocked >> k) & 1u, 0.0, f / m);
 }
 
-// True if the bodies [0, n) all have the mass m[0] (the same bits) and no blocked component.
-bool oneFreeMass(std::size_t n, const double* m, const std::uint8_t* blocked);
+// How the integrators' loops run over a chunk of bodies (BodyChunks).
+enum class Layout : std::uint8_t {
+  PerBody,    // body by body (the masses differ)
+  Flat,       // over the 3 n components as one array: one mass, no blocked component
+  FlatBlocked // the same with each component's blocked bit from blocked3[3 i + k]
+};
+
+// The layout of the bodies [0, n): flat if all have the mass m[0] (the same bits); for
+// FlatBlocked, fills blocked3[3 i + k] = bit k of blocked[i].
+Layout chunkLayout(std::size_t n, const double* m, const std::uint8_t* blocked,
+                   std::uint8_t* blocked3);
 
 // The integrators' per-body loops by chunks of kChunk bodies. A chunk whose bodies share one mass
-// and have no blocked component (almost every chunk of a lattice) can run as one flat loop over
-// its 3 n components: without the per-body mass broadcast and blocked masks, whose interleaving
-// with the x y z components costs more than the arithmetic, that loop is about twice as fast.
+// (almost every chunk of a lattice) runs as one flat loop over its 3 n components: without the
+// per-body mass broadcast and blocked masks, whose interleaving with the x y z components costs
+// more than the arithmetic, that loop is about twice as fast. Blocked components (a lattice's
+// fixed sides) are masked per component from a byte array made when the layouts are found.
 class BodyChunks {
 public:
   static constexpr std::size_t kChunk = 512;
-  // f(first, n, flat) over the chunks [first, first + n) covering [0, b.size()), in parallel;
-  // flat: oneFreeMass holds for the chunk. refresh: find flat anew (the first loop of a step;
-  // masses and blocked bits change only between steps), else reuse the last refresh's.
+  // f(first, n, layout, blocked3) over the chunks [first, first + n) covering [0, b.size()), in
+  // parallel; layout is a std::integral_constant<Layout, ...>, blocked3 the chunk's component
+  // bits (FlatBlocked). refresh: find the layouts anew (the first loop of a step; masses and
+  // blocked bits change only between steps), else reuse the last refresh's.
   template <class F> void forEach(const Bodies& b, bool refresh, F&& f) {
     const std::size_t n = b.size();
-    if (refresh) flat_.resize((n + kChunk - 1) / kChunk);
+    if (refresh) layout_.resize((n + kChunk - 1) / kChunk), blocked3_.resize(3 * n);
     parallelRanges(
-        flat_.size(),
+        layout_.size(),
         [&](std::size_t c, std::size_t end) {
           for (; c < end; ++c) {
             const std::size_t first = c * kChunk, size = std::min(kChunk, n - first);
-            if (refresh) flat_[c] = oneFreeMass(size, &b.m[first], &b.blocked[first]);
-            f(first, size, flat_[c] != 0);
+            std::uint8_t* bits = blocked3_.data() + 3 * first;
+            if (refresh) layout_[c] = chunkLayout(size, &b.m[first], &b.blocked[first], bits);
+            using L = Layout;
+            if (layout_[c] == L::Flat)
+              f(first, size, std::integral_constant<L, L::Flat>{}, bits);
+            else if (layout_[c] == L::FlatBlocked)
+              f(first, size, std::integral_constant<L, L::FlatBlocked>{}, bits);
+            else
+              f(first, size, std::integral_constant<L, L::PerBody>{}, bits);
           }
         },
         4);
   }
 
 private:
-  std::vector<std::uint8_t> flat_;
+  std::vector<Layout> layout_;
+  std::vector<std::uint8_t> blocked3_;
 };
 
 class Integrator : public Engine {

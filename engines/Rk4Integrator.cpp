@@ -13,17 +13,17 @@ namespace {
 // stage 0's slopes (v, a0 from f0, the step's output force, unchanged since; exact as the former
 // sums that started at (v, a0)), stage 2 adds to them, both with weight 2; stage 3 commits (x, v)
 // += h/6 (sums + (vt, a)). The operations of the former per-body Eigen loop, in its order; stage
-// 0 writes no sums (6 of its 16 arrays' traffic). Flat: the bodies share the mass m[0] and have no
-// blocked component, so the loop runs over the 3 n components alone (BodyChunks), with the same
-// operations. A free function over restrict pointers, so that g++ vectorises it
-// (core/VectorClones.hpp).
-template <int K, bool Flat>
+// 0 writes no sums (6 of its 16 arrays' traffic). Flat layouts: the bodies share the mass m[0],
+// so the loop runs over the 3 n components alone (BodyChunks), with the same operations, the
+// blocked bits taken from blocked3. A free function over restrict pointers, so that g++
+// vectorises it (core/VectorClones.hpp).
+template <int K, Layout L>
 [[gnu::noinline, SPALL_VECTOR_CLONES]] void
 stageLoop(std::size_t n, double next, double h6, const double* __restrict f0,
           const double* __restrict f, const double* __restrict m,
-          const std::uint8_t* __restrict blocked, double* __restrict x, double* __restrict v,
-          double* __restrict dx, double* __restrict dv, double* __restrict xt,
-          double* __restrict vt) {
+          const std::uint8_t* __restrict blocked, const std::uint8_t* __restrict blocked3,
+          double* __restrict x, double* __restrict v, double* __restrict dx, double* __restrict dv,
+          double* __restrict xt, double* __restrict vt) {
   auto update = [&](std::size_t j, auto acceleration) {
     const double a = acceleration(f[j]), vk = K == 0 ? v[j] : vt[j];
     if constexpr (K == 3) {
@@ -38,14 +38,18 @@ stageLoop(std::size_t n, double next, double h6, const double* __restrict f0,
       vt[j] = v[j] + next * a;
     }
   };
-  if constexpr (Flat) {
-    const double mass = m[0];
-    for (std::size_t j = 0; j < 3 * n; ++j) update(j, [mass](double fj) { return fj / mass; });
-  } else
+  if constexpr (L == Layout::PerBody)
     for (std::size_t i = 0; i < n; ++i)
 #pragma GCC unroll 3
       for (unsigned k = 0; k < 3; ++k)
         update(3 * i + k, [=](double fj) { return acceleration(fj, m[i], blocked[i], k); });
+  else {
+    const double mass = m[0];
+    for (std::size_t j = 0; j < 3 * n; ++j)
+      update(j, [=](double fj) {
+        return L == Layout::Flat ? fj / mass : acceleration(fj, mass, blocked3[j], 0);
+      });
+  }
 }
 } // namespace
 
@@ -66,11 +70,9 @@ void Rk4Integrator::step(Scene& s) {
     s.acceptEvaluation(w[k] * h / 6);
     const double next = k < 3 ? c[k + 1] * h : 0.0;
     auto at = [](std::vector<Vec3>& a, std::size_t i) { return a[i].data(); };
-    chunks_.forEach(b, k == 0, [&](std::size_t i, std::size_t count, bool flat) {
-      (flat ? stageLoop<k, true> : stageLoop<k, false>)(count, next, h6, at(b.f, i), at(f, i),
-                                                        &b.m[i], &b.blocked[i], at(b.x, i),
-                                                        at(b.v, i), at(dx_, i), at(dv_, i),
-                                                        at(xt_, i), at(vt_, i));
+    chunks_.forEach(b, k == 0, [&](std::size_t i, std::size_t count, auto layout, auto* bits) {
+      stageLoop<k, layout>(count, next, h6, at(b.f, i), at(f, i), &b.m[i], &b.blocked[i], bits,
+                           at(b.x, i), at(b.v, i), at(dx_, i), at(dv_, i), at(xt_, i), at(vt_, i));
     });
   };
   stage(std::integral_constant<int, 0>{}), stage(std::integral_constant<int, 1>{});

@@ -1,7 +1,7 @@
-// The integrators' vectorised per-body loops (a chunk of one mass without blocked components as one
-// flat loop, the others per body; engines/Integrator.hpp) against the steps written out per body
-// and component in the same operations (docs/model.md §6): bit for bit, on a lattice whose first
-// chunk is flat and whose others hold blocked components and a different mass.
+// The integrators' vectorised per-body loops (engines/Integrator.hpp: chunks of one mass as one
+// flat loop over their components, with or without blocked components; other chunks body by body)
+// against the steps written out per body and component in the same operations (docs/model.md
+// §6): bit for bit, on a lattice with a chunk of each layout.
 #include "TestScene.hpp"
 #include "core/Rng.hpp"
 #include "engines/Collider.hpp"
