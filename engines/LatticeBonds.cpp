@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <utility>
 
 namespace spall {
 
@@ -125,52 +126,123 @@ void planeCoefficients(int n, const double* x, const double* y, const double* z,
 }
 
 // Eight doubles as one value (a GCC vector: one zmm register, or two ymm / four xmm in the narrower
-// clones); unaligned loads and stores through memcpy.
+// clones); unaligned loads and stores through a vector type of 8-byte alignment.
 using Lanes = double __attribute__((vector_size(64)));
+using UnalignedLanes = double __attribute__((vector_size(64), aligned(8), may_alias));
 constexpr int kLanes = 8;
 // (By reference: a function returning a 64-byte vector changes the ABI in the baseline clone.)
 inline const Lanes& load(Lanes& v, const double* p) {
-  std::memcpy(&v, p, sizeof v);
+  v = *reinterpret_cast<const UnalignedLanes*>(p);
   return v;
 }
 inline void store(double* p, const Lanes& v) {
-  std::memcpy(p, &v, sizeof v);
+  *reinterpret_cast<UnalignedLanes*>(p) = v;
 }
 
-// f[i] = sum over the 26 bonds e of site i, in the order e, of coef[e][i] (x_{i + offset[e]} -
-// x_i), for the sites [0, n) of a plane: the general path's per-body gather, operation for
-// operation. Each block of 8 sites keeps its sums in registers while the loop runs over the
-// bonds, so each bond's pointer and offset are loaded once per block (with the bond loop unrolled
-// and the sites vectorised by g++, the 104 streams' pointers did not fit in registers: half the
-// loads were pointer reloads and spilled coefficients). Blocks of 16 or 24 sites were no faster.
-[[gnu::noinline, SPALL_VECTOR_CLONES]] void
-sumBonds(int n, const double* __restrict x, const double* __restrict y, const double* __restrict z,
-         const std::ptrdiff_t* __restrict offset, const double* const* __restrict coef,
-         double* __restrict fx, double* __restrict fy, double* __restrict fz) {
+// out = the 8 doubles from lane k (0 <= k <= 8) of the 16 in a and b: an unaligned vector taken
+// from two aligned ones.
+template <int k>
+[[gnu::always_inline]] inline void shifted(Lanes& out, const Lanes& a, const Lanes& b) {
+  using Index = std::int64_t __attribute__((vector_size(64)));
+  if constexpr (k == 0)
+    out = a;
+  else if constexpr (k == 8)
+    out = b;
+  else
+    out = __builtin_shuffle(a, b, Index{k, k + 1, k + 2, k + 3, k + 4, k + 5, k + 6, k + 7});
+}
+
+// s[k] += coef[e][i..] (p[k][j..] - own[k]) for the sites i..i+7 (i a multiple of 8 from the
+// plane's cache-line-aligned first site) and their neighbours j = i + dx + dy row + dz plane of one
+// row (dy, dz), dx = -1, 0, 1 (the site itself left out), e counting the 26 neighbours in ascending
+// offset. The row's positions come from aligned loads (two, or three if the row starts on a line)
+// and shifts: unaligned loads of them straddled two cache lines and took a third of the sums'
+// time. q, the row's offset mod 8, follows from kRowMod8 = row mod 8 (plane is a multiple of 8).
+template <int kRowMod8, int dy, int dz>
+[[gnu::always_inline]] inline void
+addRow(const double* const* p, std::ptrdiff_t i, std::ptrdiff_t row, std::ptrdiff_t plane,
+       const double* const* __restrict coef, const Lanes* own, Lanes* s) {
+  constexpr int q = ((kRowMod8 * dy) % 8 + 8) % 8;
+  constexpr int rank = (dz + 1) * 3 + dy + 1;              // of the row, 0..8
+  constexpr int e0 = rank <= 4 ? 3 * rank : 3 * rank - 1;  // its first neighbour
+  constexpr int e1 = dy == 0 && dz == 0 ? e0 + 1 : e0 + 2; // its last
+  std::ptrdiff_t a = i + dy * row + dz * plane - q, before = a - kLanes, after = a + kLanes;
+  asm("" : "+r"(a), "+r"(before), "+r"(after)); // else g++ merges the loads into unaligned ones
+  Lanes v0[3], v1[3], v2[3], c, xj;
+  for (int k = 0; k < 3; ++k) load(v1[k], p[k] + a), load(v2[k], p[k] + after);
+  if constexpr (q == 0)
+    for (int k = 0; k < 3; ++k) load(v0[k], p[k] + before);
+  auto term = [&](int e, const Lanes* lo, const Lanes* hi, auto shift)
+      __attribute__((always_inline)) {
+    load(c, coef[e] + i);
+    for (int k = 0; k < 3; ++k) {
+      shifted<decltype(shift)::value>(xj, lo[k], hi[k]);
+      s[k] += c * (xj - own[k]);
+    }
+  };
+  if constexpr (q == 0)
+    term(e0, v0, v1, std::integral_constant<int, 7>{});
+  else
+    term(e0, v1, v2, std::integral_constant<int, q - 1>{});
+  if constexpr (dy != 0 || dz != 0) term(e0 + 1, v1, v2, std::integral_constant<int, q>{});
+  term(e1, v1, v2, std::integral_constant<int, q + 1>{});
+  // Keeps g++ from building each sum as one expression of all 26 terms (TER), which loaded all 9
+  // rows first and spilled them (0.73x time of the sums with it).
+  asm volatile("" ::: "memory");
+}
+
+// The blocks of 8 sites of sumBonds for row mod 8 = kRowMod8; returns the first site left.
+template <int kRowMod8>
+[[gnu::always_inline]] inline int
+sumBlocks(int n, const double* const* p, std::ptrdiff_t row, std::ptrdiff_t plane,
+          const double* const* __restrict coef, double* const* f) {
   int i = 0;
   for (; i + kLanes <= n; i += kLanes) {
-    Lanes sx = {}, sy = {}, sz = {}, xi, yi, zi;
-    load(xi, x + i), load(yi, y + i), load(zi, z + i);
-    for (int e = 0; e < 2 * LatticeBonds::kForward; ++e) {
-      const std::ptrdiff_t o = offset[e] + i;
-      Lanes c, xj, yj, zj;
-      load(c, coef[e] + i);
-      sx += c * (load(xj, x + o) - xi);
-      sy += c * (load(yj, y + o) - yi);
-      sz += c * (load(zj, z + o) - zi);
-    }
-    store(fx + i, sx), store(fy + i, sy), store(fz + i, sz);
+    Lanes own[3], s[3] = {};
+    for (int k = 0; k < 3; ++k) load(own[k], p[k] + i);
+    // The rows in ascending offset.
+    addRow<kRowMod8, -1, -1>(p, i, row, plane, coef, own, s);
+    addRow<kRowMod8, 0, -1>(p, i, row, plane, coef, own, s);
+    addRow<kRowMod8, 1, -1>(p, i, row, plane, coef, own, s);
+    addRow<kRowMod8, -1, 0>(p, i, row, plane, coef, own, s);
+    addRow<kRowMod8, 0, 0>(p, i, row, plane, coef, own, s);
+    addRow<kRowMod8, 1, 0>(p, i, row, plane, coef, own, s);
+    addRow<kRowMod8, -1, 1>(p, i, row, plane, coef, own, s);
+    addRow<kRowMod8, 0, 1>(p, i, row, plane, coef, own, s);
+    addRow<kRowMod8, 1, 1>(p, i, row, plane, coef, own, s);
+    for (int k = 0; k < 3; ++k) store(f[k] + i, s[k]);
   }
-  for (; i < n; ++i) {
-    double sx = 0, sy = 0, sz = 0;
-    for (int e = 0; e < 2 * LatticeBonds::kForward; ++e) {
-      const double c = coef[e][i];
-      sx += c * (x[i + offset[e]] - x[i]);
-      sy += c * (y[i + offset[e]] - y[i]);
-      sz += c * (z[i + offset[e]] - z[i]);
-    }
-    fx[i] = sx, fy[i] = sy, fz[i] = sz;
+  return i;
+}
+
+// f[k][i] = sum over the 26 neighbours j of site i in ascending offset e (the order of its bonds'
+// indices: bonds from backward neighbours, held by the neighbour, the farthest first, then its own
+// forward bonds) of coef[e][i] (p[k][j] - p[k][i]), for the sites [0, n) of a plane (p: x, y, z
+// from its first site, on a cache line): the general path's per-body gather, operation for
+// operation. Each block of 8 sites keeps its sums in registers over its 26 bonds.
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void
+sumBonds(int n, const double* __restrict x, const double* __restrict y, const double* __restrict z,
+         std::ptrdiff_t row, std::ptrdiff_t plane, const double* const* __restrict coef,
+         double* __restrict fx, double* __restrict fy, double* __restrict fz) {
+  const double* p[3] = {x, y, z};
+  double* f[3] = {fx, fy, fz};
+  int i = 0;
+  // One copy of the block loop per row mod 8, so that the shifts are constants.
+  [&]<int... kRowMod8>(std::integer_sequence<int, kRowMod8...>) __attribute__((always_inline)) {
+    ((row % 8 == kRowMod8 && (i = sumBlocks<kRowMod8>(n, p, row, plane, coef, f), true)) || ...);
   }
+  (std::make_integer_sequence<int, 8>{});
+  for (; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      double sum = 0;
+      int e = 0;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            if (dx || dy || dz)
+              sum += coef[e++][i] * (p[k][i + dx + dy * row + dz * plane] - p[k][i]);
+      f[k][i] = sum;
+    }
 }
 
 // past[i] = the directions d whose intact bond from site i to site i + offset[d], i in [0, n), is
@@ -266,7 +338,10 @@ bool LatticeBonds::setup(const Scene& s, const BondLattice& block,
   firstBond_ = block.firstBond;
   bondCount_ = block.bonds;
   row_ = nx + 2;
-  plane_ = (row_ * (ny + 2) + 7) / 8 * 8; // each plane starts on a cache line (addForces)
+  // Each plane's first site (ix = iy = 0) on a cache line, after up to 7 unused sites, so that the
+  // plane's loops load and store whole lines from it (addForces).
+  firstSite_ = (row_ + 1 + 7) / 8 * 8;
+  plane_ = (firstSite_ - row_ - 1 + row_ * (ny + 2) + 7) / 8 * 8;
   const std::size_t padded = static_cast<std::size_t>(plane_) * (nz + 2);
   int d = 0; // the forward directions in build order (core/Microstructure.cpp)
   for (int dz = 0; dz <= 1; ++dz)
@@ -285,7 +360,7 @@ bool LatticeBonds::setup(const Scene& s, const BondLattice& block,
     if (site <= last || site >= static_cast<std::int64_t>(sites)) return false;
     last = site;
     const std::int64_t ix = site % nx, iy = site / nx % ny, iz = site / nx / ny;
-    site_[q] = static_cast<std::uint32_t>(ix + 1 + row_ * (iy + 1) + plane_ * (iz + 1));
+    site_[q] = static_cast<std::uint32_t>(firstSite_ + ix + row_ * iy + plane_ * (iz + 1));
     bodyAt[site_[q]] = n;
   }
   // The bonds: per body its forward neighbours' bonds in direction order, one law and b0 each.
@@ -320,8 +395,9 @@ bool LatticeBonds::setup(const Scene& s, const BondLattice& block,
                     nx +
                 1];
   std::partial_sum(rowStart_.begin(), rowStart_.end(), rowStart_.begin());
-  // One row and a site beyond the top plane: the coefficient pass reads that far ahead.
-  const std::size_t tail = padded + static_cast<std::size_t>(row_) + 1;
+  // One row and a site beyond the top plane (the coefficient pass reads that far ahead), and one
+  // vector more (the sums load whole lines).
+  const std::size_t tail = padded + static_cast<std::size_t>(row_) + 1 + kLanes;
   xs_.assign(tail, kFar), ys_.assign(tail, kFar), zs_.assign(tail, kFar);
   intact_.assign(tail, 0);
   readIntact(b);
@@ -373,7 +449,7 @@ bool LatticeBonds::anyPastDelta(const Vec3* x) {
   // Per plane the past-delta bits of its sites and their count, kept for breakPastDelta.
   scatter(x);
   const auto [nx, ny, nz] = cells_;
-  const std::ptrdiff_t firstSite = row_ + 1, planeSites = row_ * (ny - 1) + nx;
+  const std::ptrdiff_t firstSite = firstSite_, planeSites = row_ * (ny - 1) + nx;
   past_.resize(static_cast<std::size_t>(nz * planeSites));
   pastCount_.assign(static_cast<std::size_t>(nz) + 1, 0);
   parallelFor(
@@ -393,7 +469,7 @@ void LatticeBonds::breakPastDelta(std::vector<std::uint32_t>& broken) {
   // Each plane lists the bonds of anyPastDelta's bits at its own place in broken (bodies in body
   // order).
   const auto [nx, ny, nz] = cells_;
-  const std::ptrdiff_t firstSite = row_ + 1, planeSites = row_ * (ny - 1) + nx;
+  const std::ptrdiff_t firstSite = firstSite_, planeSites = row_ * (ny - 1) + nx;
   std::vector<std::size_t> at(pastCount_); // each plane's first, in broken
   at[0] = broken.size();
   std::partial_sum(at.begin(), at.end(), at.begin());
@@ -431,11 +507,9 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
   // Coefficients do not depend on the split, so neither do the forces: slabs follow the threads.
   // Per plane only the sites from row 0 to row ny - 1 are computed: the halo rows before and after
   // them, and the halo plane below the block, hold only bonds without a body, F / |d| = 0 (the
-  // rows stay as the window was allocated, zero; the plane is zero-filled). The coefficient loops
-  // start lead <= 7 halo sites earlier, on a cache line (plane is a multiple of 8 sites, the arrays
-  // 64-byte aligned, 0.9x time): those slots are 0 where the other end is a body, the only ones a
-  // body's sum reads.
-  const std::ptrdiff_t firstSite = row + 1, planeSites = row * (ny - 1) + nx, lead = firstSite % 8;
+  // rows stay as the window was allocated, zero; the plane is zero-filled). A plane's loops start
+  // at its first site, on a cache line (firstSite_; the arrays 64-byte aligned).
+  const std::ptrdiff_t firstSite = firstSite_, planeSites = row * (ny - 1) + nx;
   const int slabs = std::min(nz, 2 * ThreadLimit::active());
   parallelFor(
       static_cast<std::size_t>(slabs),
@@ -455,31 +529,28 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
           // The plane above reads only the bonds that reach it.
           const unsigned dirs = Z == z0 ? upward : (1u << kForward) - 1;
           std::array<double*, kForward> out;
-          for (int d = 0; d < kForward; ++d) out[d] = coefOf(Z, d) + firstSite - lead;
+          for (int d = 0; d < kForward; ++d) out[d] = coefOf(Z, d) + firstSite;
           if (Z == 0) {
             for (int d = 0; d < kForward; ++d)
-              if ((dirs >> d) & 1u) std::fill_n(out[d], planeSites + lead, 0.0);
+              if ((dirs >> d) & 1u) std::fill_n(out[d], planeSites, 0.0);
           } else {
-            planeCoefficients(static_cast<int>(planeSites + lead), xs + s0 - lead, ys + s0 - lead,
-                              zs + s0 - lead, offset_.data(), bits + s0 - lead, dirs, law_.data(),
-                              b0_.data(), contact.data(), out.data());
+            planeCoefficients(static_cast<int>(planeSites), xs + s0, ys + s0, zs + s0,
+                              offset_.data(), bits + s0, dirs, law_.data(), b0_.data(),
+                              contact.data(), out.data());
           }
           if (Z == z0) continue;
           // All sites from the plane's first to its last, the halo columns between its rows
           // included (their sums are not read). Ascending bond index per site: bonds from
           // backward neighbours (held by the neighbour, the farthest first), then the site's own
           // forward bonds.
-          std::array<std::ptrdiff_t, 2 * kForward> offset;
           std::array<const double*, 2 * kForward> coef;
           for (int d = 0; d < kForward; ++d) {
             const std::ptrdiff_t dz = dz_[d]; // 1: held by the plane below
-            const int back = kForward - 1 - d, forward = kForward + d;
-            offset[back] = -offset_[d], offset[forward] = offset_[d];
-            coef[back] = coefOf(Z - dz, d) + firstSite - (offset_[d] - dz * plane);
-            coef[forward] = coefOf(Z, d) + firstSite;
+            coef[kForward - 1 - d] = coefOf(Z - dz, d) + firstSite - (offset_[d] - dz * plane);
+            coef[kForward + d] = coefOf(Z, d) + firstSite;
           }
-          sumBonds(static_cast<int>(planeSites), xs + s0, ys + s0, zs + s0, offset.data(),
-                   coef.data(), fx, fy, fz);
+          sumBonds(static_cast<int>(planeSites), xs + s0, ys + s0, zs + s0, row, plane, coef.data(),
+                   fx, fy, fz);
           // The plane's bodies (bounds and sites held locally: f's stores could alias members).
           const std::size_t rows = static_cast<std::size_t>(ny * (Z - 1));
           const std::uint32_t qEnd = rowStart_[rows + static_cast<std::size_t>(ny)];

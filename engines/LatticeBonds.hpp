@@ -55,6 +55,7 @@ private:
   bool isFace(std::ptrdiff_t siteOffset) const; // between face neighbour sites
   std::array<int, 3> cells_{};
   std::ptrdiff_t row_ = 0, plane_ = 0; // padded row and plane lengths (plane_ a multiple of 8)
+  std::ptrdiff_t firstSite_ = 0;       // of a plane (ix = iy = 0), from its start: a multiple of 8
   std::array<std::ptrdiff_t, kForward> offset_{}, dz_{}; // forward neighbour: site offset, dz
   std::array<BondLaw, kForward> law_{};
   std::array<double, kForward> b0_{};

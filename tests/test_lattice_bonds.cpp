@@ -12,20 +12,17 @@ using namespace spall;
 
 namespace {
 // A non-cubic porous block (7 x 6 x 5 sites), so that mixed-up axes would show.
-const char* kBlock = R"(
-[lattice]
-size = 0.812e-6 0.696e-6 0.58e-6
-radius = 58e-9
-porosity = 0.2
-[engines]
-list = bond_force velocity_verlet
-)";
+const char* kSize = "0.812e-6 0.696e-6 0.58e-6";
+std::string blockIni(const std::string& size) {
+  return "[lattice]\nsize = " + size +
+         "\nradius = 58e-9\nporosity = 0.2\n[engines]\nlist = bond_force velocity_verlet\n";
+}
 
 // The block with random displacements (up to 2 nm: stretched, compressed and past delta bonds),
 // random velocities (breaks within a few hundred steps) and 10 % of the bonds broken; the general
 // path only if `general` (the lattice record dropped).
-std::unique_ptr<Scene> block(bool general) {
-  auto s = test::sceneFromIni(kBlock, false, 3);
+std::unique_ptr<Scene> block(bool general, const std::string& size = kSize) {
+  auto s = test::sceneFromIni(blockIni(size), false, 3);
   Rng rng(17);
   for (std::size_t n = 0; n < s->bodies.size(); ++n)
     for (int k = 0; k < 3; ++k) {
@@ -119,8 +116,24 @@ TEST_CASE("both bond paths give bitwise the forces of scalar code, at any vector
   }
 }
 
+// The lattice pass takes a plane's neighbour rows from aligned loads, shifted by the row's offset
+// mod 8 (one code path per row length mod 8): blocks 6 to 13 sites wide take each of them.
+TEST_CASE("the lattice path gives the bits of scalar code for every row length mod 8") {
+  for (int nx = 6; nx <= 13; ++nx) {
+    const std::string size = std::to_string(nx * 116) + "e-9 0.348e-6 0.348e-6";
+    INFO("lattice size " << size);
+    auto s = block(false, size);
+    REQUIRE(s->find<BondForce>()->latticeBonds() == s->bonds.size());
+    std::vector<Vec3> f;
+    s->evaluateForces({s->bodies.x.data(), s->bodies.v.data(), 0}, f);
+    const std::vector<Vec3> ref = scalarBondForces(*s);
+    REQUIRE(f.size() == ref.size());
+    CHECK(std::memcmp(f.data(), ref.data(), f.size() * sizeof(Vec3)) == 0);
+  }
+}
+
 TEST_CASE("a block whose bonds were edited after the build stays on the general path") {
-  auto s = test::sceneFromIni(kBlock, false, 3);
+  auto s = test::sceneFromIni(blockIni(kSize), false, 3);
   std::swap(s->bonds.j[0], s->bonds.j[1]);
   s->setup();
   CHECK(s->find<BondForce>()->latticeBonds() == 0);
