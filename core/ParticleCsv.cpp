@@ -124,6 +124,10 @@ ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
   for (int ln = 2; std::getline(in, line); ++ln) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto cells = splitCsv(line);
+    if (cells.size() > header.size()) // a value too many shifts the others out of their columns
+      throw ConfigError(spec.path + ":" + std::to_string(ln) + ": " + std::to_string(cells.size()) +
+                        " values, but the header names " + std::to_string(header.size()) +
+                        " columns");
     double v[9];
     for (int k = 0; k < 9; ++k) {
       const std::size_t c = col[names[k]];

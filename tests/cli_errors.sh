@@ -34,6 +34,7 @@ csv '0,0,0,0,0,0,1e-7,0,0\n0,0,0,0,0,0,1e-7,0,0\n' coincident.csv
 csv '0,0,0,0,0,0,1e-7,0,0\n1e-12,0,0,0,0,0,1e-7,0,0\n' near.csv
 printf 'x,y,z,vx,vy,vz,material,fixed\n0,0,0,0,0,0,0,0\n' > nocol.csv
 printf 'x,y,z,vx,vy,vz,radius,material,fixed,radius\n0,0,0,0,0,0,1e-7,0,0,2e-7\n' > twocol.csv
+csv '0,0,0,0,0,0,1e-7,0,0\n2e-7,0,0,0,0,0,1e-7,0,0,1\n' extra.csv
 csv 'abc,0,0,0,0,0,1e-7,0,0\n' text.csv
 csv '0,nan,0,0,0,0,1e-7,0,0\n' nan.csv
 csv '0,0,0,0,0,0,-1e-7,0,0\n' negative.csv
@@ -46,7 +47,7 @@ particles() { # scene with a particles CSV
 }
 printf 'x,y,z,vx,vy,vz,radius,material,fixed,group\n0,0,0,0,0,0,1e-7,0,0,grain\n' > group.csv
 particles "$work/out" > p_dir.ini
-for f in coincident near nocol twocol text nan negative material material_huge radius_huge empty missing group; do
+for f in coincident near nocol twocol extra text nan negative material material_huge radius_huge empty missing group; do
   particles "$work/$f.csv" > "p_$f.ini"
 done
 body='[lattice]\nsize = 464e-9 464e-9 464e-9\nradius = 58e-9\n[engines]\nlist = rk4\n'
@@ -158,6 +159,7 @@ R "coincident spheres" "sphere 1 and sphere 0" p_coincident.ini
 R "nearly coincident spheres" "closer than 0.5 times the smaller radius" p_near.ini
 R "csv missing column" "missing column 'radius'" p_nocol.ini
 R "csv repeated column" "twocol.csv:1: column 'radius' appears more than once in the header" p_twocol.ini
+R "csv row with a value too many" "extra.csv:3: 10 values, but the header names 9 columns" p_extra.ini
 R "csv text value" "bad value in column 'x'" p_text.ini
 R "csv nan value" "bad value in column 'y'" p_nan.ini
 R "csv negative radius" "radius must be positive" p_negative.ini
