@@ -152,9 +152,9 @@ ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
     const double rho = scene.materials[b.material].rho;
     b.mass = spec.cubeMass ? rho * std::pow(2 * b.radius, 3)
                            : rho * 4.0 / 3.0 * std::numbers::pi * std::pow(b.radius, 3);
-    if (!std::isfinite(b.mass))
+    if (!std::isfinite(b.mass) || b.mass <= 0) // 0: rho r^3 below the range of doubles
       throw ConfigError(spec.path + ":" + std::to_string(ln) + ": radius " + cells[col["radius"]] +
-                        " gives a mass that is not finite");
+                        " gives a mass that is not finite and positive");
     if (v[8] != 0) b.blocked = kBlockAll, b.v.setZero(), ++rep.fixed;
     if (hasId) b.id = readId(cells, col["id"], spec.path, ln, idLine);
     b.group = spec.group;

@@ -107,7 +107,8 @@ SphereSpec readSphere(Config& c, const Scene& s, const std::string& section) {
   const auto mass =
       p.realOrAuto("mass", Range::positive(), "mass [kg]; auto: solid sphere rho 4/3 pi r^3");
   b.mass = mass.value_or(rho * 4.0 / 3.0 * std::numbers::pi * b.radius * b.radius * b.radius);
-  if (!std::isfinite(b.mass) || b.mass <= 0) p.fail("radius", "gives a mass that is not finite");
+  if (!std::isfinite(b.mass) || b.mass <= 0)
+    p.fail("radius", "gives a mass that is not finite and positive");
   out.touch = p.boolean("touch", false,
                         "move it along `direction` until it touches the sample (zero overlap)");
   out.direction = p.vec3("direction", Vec3(0, 0, -1), "placement direction (into the sample)");

@@ -41,13 +41,14 @@ csv '0,0,0,0,0,0,-1e-7,0,0\n' negative.csv
 csv '0,0,0,0,0,0,1e-7,7,0\n' material.csv
 csv '0,0,0,0,0,0,1e-7,1e300,0\n' material_huge.csv
 csv '0,0,0,0,0,0,1e300,0,0\n' radius_huge.csv
+csv '0,0,0,0,0,0,1e-300,0,0\n' radius_tiny.csv
 : > empty.csv
 particles() { # scene with a particles CSV
   printf '[run]\nsteps = 2\n[particles_csv]\nfile = %s\n[engines]\nlist = collider hertz_law rk4\n' "$1"
 }
 printf 'x,y,z,vx,vy,vz,radius,material,fixed,group\n0,0,0,0,0,0,1e-7,0,0,grain\n' > group.csv
 particles "$work/out" > p_dir.ini
-for f in coincident near nocol twocol extra text nan negative material material_huge radius_huge empty missing group; do
+for f in coincident near nocol twocol extra text nan negative material material_huge radius_huge radius_tiny empty missing group; do
   particles "$work/$f.csv" > "p_$f.ini"
 done
 body='[lattice]\nsize = 464e-9 464e-9 464e-9\nradius = 58e-9\n[engines]\nlist = rk4\n'
@@ -166,6 +167,7 @@ R "csv negative radius" "radius must be positive" p_negative.ini
 R "csv undefined material" "material 7 is not defined" p_material.ini
 R "csv huge material" "is not defined" p_material_huge.ini
 R "csv huge radius" "mass that is not finite" p_radius_huge.ini
+R "csv tiny radius" "tiny.csv:2: radius 1e-300 gives a mass that is not finite and positive" p_radius_tiny.ini
 R "csv empty" "empty file" p_empty.ini
 R "csv missing" "cannot read particle file" p_missing.ini
 R "csv is a directory" "cannot read particle file '$work/out' (a directory)" p_dir.ini
