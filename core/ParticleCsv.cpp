@@ -155,7 +155,10 @@ ParticleCsvReport loadParticleCsv(Scene& scene, const ParticleCsvSpec& spec) {
     if (!std::isfinite(b.mass) || b.mass <= 0) // 0: rho r^3 below the range of doubles
       throw ConfigError(spec.path + ":" + std::to_string(ln) + ": radius " + cells[col["radius"]] +
                         " gives a mass that is not finite and positive");
-    if (v[8] != 0) b.blocked = kBlockAll, b.v.setZero(), ++rep.fixed;
+    if (v[8] != 0 && v[8] != 1)
+      throw ConfigError(spec.path + ":" + std::to_string(ln) + ": column 'fixed' is 0 or 1, not " +
+                        cells[col["fixed"]]);
+    if (v[8] == 1) b.blocked = kBlockAll, b.v.setZero(), ++rep.fixed;
     if (hasId) b.id = readId(cells, col["id"], spec.path, ln, idLine);
     b.group = spec.group;
     if (hasGroup) {

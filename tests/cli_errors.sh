@@ -39,6 +39,7 @@ csv 'abc,0,0,0,0,0,1e-7,0,0\n' text.csv
 csv '0,nan,0,0,0,0,1e-7,0,0\n' nan.csv
 csv '0,0,0,0,0,0,-1e-7,0,0\n' negative.csv
 csv '0,0,0,0,0,0,1e-7,7,0\n' material.csv
+csv '0,0,0,0,0,0,1e-7,0,0.5\n' fixed_half.csv
 csv '0,0,0,0,0,0,1e-7,1e300,0\n' material_huge.csv
 csv '0,0,0,0,0,0,1e300,0,0\n' radius_huge.csv
 csv '0,0,0,0,0,0,1e-300,0,0\n' radius_tiny.csv
@@ -48,7 +49,7 @@ particles() { # scene with a particles CSV
 }
 printf 'x,y,z,vx,vy,vz,radius,material,fixed,group\n0,0,0,0,0,0,1e-7,0,0,grain\n' > group.csv
 particles "$work/out" > p_dir.ini
-for f in coincident near nocol twocol extra text nan negative material material_huge radius_huge radius_tiny empty missing group; do
+for f in coincident near nocol twocol extra text nan negative material fixed_half material_huge radius_huge radius_tiny empty missing group; do
   particles "$work/$f.csv" > "p_$f.ini"
 done
 body='[lattice]\nsize = 464e-9 464e-9 464e-9\nradius = 58e-9\n[engines]\nlist = rk4\n'
@@ -165,6 +166,7 @@ R "csv text value" "bad value in column 'x'" p_text.ini
 R "csv nan value" "bad value in column 'y'" p_nan.ini
 R "csv negative radius" "radius must be positive" p_negative.ini
 R "csv undefined material" "material 7 is not defined" p_material.ini
+R "csv fixed neither 0 nor 1" "fixed_half.csv:2: column 'fixed' is 0 or 1, not 0.5" p_fixed_half.ini
 R "csv huge material" "is not defined" p_material_huge.ini
 R "csv huge radius" "mass that is not finite" p_radius_huge.ini
 R "csv tiny radius" "tiny.csv:2: radius 1e-300 gives a mass that is not finite and positive" p_radius_tiny.ini
