@@ -35,7 +35,7 @@ void Integrator::setup(Scene& s) {
   s.dtCritical = dtCrit_ = criticalTimeStep(s);
   if (dtCrit_ == 0) // a stiffness row past the largest double: no step is stable
     throw ConfigError(label() + ": the critical time step estimate is 0 s (a stiffness beyond the "
-                                "range of doubles: check the materials' E)");
+                                "range of doubles: check the materials' E and rho)");
   if (!dtGiven_) {
     if (!std::isfinite(dtCrit_))
       throw ConfigError(label() + ".dt = auto: no stiff interaction to estimate a time step from; "

@@ -153,6 +153,7 @@ S "spall detector on an empty group" "spall_detector.groups: the scene has no bo
 S "vtk frames of an empty group" "vtk_recorder.groups: the scene has no body of group indenter" good.ini --set "engines.list=collider bond_force hertz_law rk4 vtk_recorder" --set vtk_recorder.groups=indenter
 S "dt above the limit" "above the critical time step estimate" good.ini --set rk4.dt=1e-9
 S "stiffness past the doubles" "rk4: the critical time step estimate is 0 s" good.ini --set "engines.list=collider hertz_law rk4" --set material.0.E=1e308
+S "mass below the doubles" "check the materials' E and rho" good.ini --set material.0.rho=1e-300
 S "bond law past the doubles" "bond_force: the bonds of material 0 (ysz) of length 1.16e-07 m have constants beyond the range of doubles" good.ini --set material.0.E=1e308
 S "bond stretch below resolution (E)" "a rupture stretch delta = 8.95216e-149 m, below 1e-8 of their length" good.ini --set material.0.E=1e290
 S "bond stretch below resolution (gamma)" "check material.0.E, gamma and lambda" good.ini --set material.0.gamma=1e-14
