@@ -1,5 +1,6 @@
 #include "core/Bodies.hpp"
 #include "core/Error.hpp"
+#include "core/VectorClones.hpp"
 #include <algorithm>
 
 namespace spall {
@@ -49,6 +50,14 @@ void Bodies::requireAny(const std::vector<std::uint8_t>& selection, const std::s
     if (selection[g]) names += (names.empty() ? "" : " ") + groups.name(static_cast<GroupId>(g));
   throw ConfigError(user + ": the scene has no body of group " +
                     (names.empty() ? "(none given)" : names) + ", so " + consequence);
+}
+
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void expandBlocked(std::size_t n,
+                                                          const std::uint8_t* __restrict blocked,
+                                                          std::uint8_t* __restrict bits) {
+  for (std::size_t i = 0; i < n; ++i)
+    for (unsigned k = 0; k < 3; ++k)
+      bits[3 * i + k] = static_cast<std::uint8_t>((blocked[i] >> k) & 1u);
 }
 
 } // namespace spall

@@ -41,4 +41,8 @@ struct Bodies {
                   const std::string& consequence) const;
 };
 
+// bits[3 i + k] = bit k of blocked[i] for the bodies [0, n): the blocked bit of each component, for
+// the per-body passes that run over the 3 n components as one flat array.
+void expandBlocked(std::size_t n, const std::uint8_t* blocked, std::uint8_t* bits);
+
 } // namespace spall

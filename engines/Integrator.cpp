@@ -19,9 +19,7 @@ namespace spall {
     otherMass |= std::bit_cast<std::uint64_t>(m[i]) ^ m0, anyBlocked |= blocked[i];
   if (otherMass != 0) return Layout::PerBody;
   if (anyBlocked == 0) return Layout::Flat;
-  for (std::size_t i = 0; i < n; ++i)
-    for (unsigned k = 0; k < 3; ++k)
-      blocked3[3 * i + k] = static_cast<std::uint8_t>((blocked[i] >> k) & 1u);
+  expandBlocked(n, blocked, blocked3);
   return Layout::FlatBlocked;
 }
 

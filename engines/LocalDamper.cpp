@@ -45,48 +45,57 @@ damp(std::size_t n, double alpha, const double* __restrict damped, const GroupId
   }
 }
 
-// True if the bodies [0, n) are all of group[0] and unblocked (byte compares, no table gather); the
-// caller checks that group[0] is damped: the usual chunk, which dampAll takes.
-[[gnu::noinline, SPALL_VECTOR_CLONES]] bool oneFreeGroup(std::size_t n,
-                                                         const GroupId* __restrict group,
-                                                         const std::uint8_t* __restrict blocked) {
-  unsigned off = 0;
+// Bit 0: the bodies [0, n) are not all of group[0]; bit 1: one of them has a blocked component
+// (byte compares, no table gather). The caller checks that group[0] is damped: a chunk of one
+// damped group, the usual one, goes through dampAll.
+[[gnu::noinline, SPALL_VECTOR_CLONES]] unsigned
+chunkKind(std::size_t n, const GroupId* __restrict group, const std::uint8_t* __restrict blocked) {
+  unsigned other = 0, anyBlocked = 0;
   for (std::size_t i = 0; i < n; ++i)
-    off |= static_cast<unsigned>(group[i] ^ group[0]) | blocked[i];
-  return off == 0;
+    other |= static_cast<unsigned>(group[i] ^ group[0]), anyBlocked |= blocked[i];
+  return static_cast<unsigned>(other != 0) | static_cast<unsigned>(anyBlocked != 0) << 1;
 }
 
-// damp's operations where every component is damped, over the 3 n components as one flat array:
-// prod[j] = F_D,j v_j. Without the per-body masks, whose interleaving with the x y z components
-// costs more than the arithmetic, the loop is twice as fast as damp.
-[[gnu::noinline, SPALL_VECTOR_CLONES]] void dampAll(std::size_t n3, double alpha,
-                                                    const double* __restrict v,
-                                                    double* __restrict f, double* __restrict prod) {
+// damp's operations where every body is damped, over the 3 n components as one flat array:
+// prod[j] = F_D,j v_j; with Blocked, F_D,j = 0 where bits[j] (expandBlocked). Without the per-body
+// masks, whose interleaving with the x y z components costs more than the arithmetic, the loop is
+// twice as fast as damp.
+template <bool Blocked>
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void
+dampAll(std::size_t n3, double alpha, const std::uint8_t* __restrict bits,
+        const double* __restrict v, double* __restrict f, double* __restrict prod) {
   for (std::size_t j = 0; j < n3; ++j) {
     const double vk = v[j], fk = f[j];
-    const double fd = dampingForce(alpha, vk, fk);
+    const double fd = Blocked ? blend(bits[j] == 0, dampingForce(alpha, vk, fk), 0.0)
+                              : dampingForce(alpha, vk, fk);
     f[j] = fk + fd;
     prod[j] = fd * vk;
   }
 }
 
 // f += F_D and power + F_D . v of the bodies [begin, end), in body order, by chunks of kChunk: a
-// chunk of one damped group, unblocked, through dampAll (F_D . v summed per body as damp
-// sums it), the others through damp.
+// chunk of one damped group through dampAll (F_D . v summed per body as damp sums it), the
+// others through damp.
 double dampRange(std::size_t begin, std::size_t end, double alpha, const double* damped,
                  const Bodies& b, const Vec3* v, Vec3* f, double power) {
   double buf[3 * kChunk];
+  std::uint8_t bits[3 * kChunk];
   for (std::size_t first = begin; first < end; first += kChunk) {
     const std::size_t n = std::min(kChunk, end - first);
     const GroupId* group = b.group.data() + first;
     const std::uint8_t* blocked = b.blocked.data() + first;
-    if (damped[group[0]] == 1 && oneFreeGroup(n, group, blocked)) {
-      dampAll(3 * n, alpha, v[first].data(), f[first].data(), buf);
-      for (std::size_t i = 0; i < n; ++i) power += (buf[3 * i] + buf[3 * i + 1]) + buf[3 * i + 2];
+    const unsigned kind = damped[group[0]] == 1 ? chunkKind(n, group, blocked) : 1u;
+    if (kind == 0)
+      dampAll<false>(3 * n, alpha, bits, v[first].data(), f[first].data(), buf);
+    else if (kind == 2) {
+      expandBlocked(n, blocked, bits);
+      dampAll<true>(3 * n, alpha, bits, v[first].data(), f[first].data(), buf);
     } else {
       damp(n, alpha, damped, group, blocked, v[first].data(), f[first].data(), buf);
       for (std::size_t i = 0; i < n; ++i) power += buf[i]; // an undamped body adds 0: no change
+      continue;
     }
+    for (std::size_t i = 0; i < n; ++i) power += (buf[3 * i] + buf[3 * i + 1]) + buf[3 * i + 2];
   }
   return power;
 }

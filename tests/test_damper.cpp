@@ -60,7 +60,7 @@ dt = 1e-12
 TEST_CASE("damping force and power per body: eq. 4.18 on damped, unblocked components, bitwise") {
   // Several reduce blocks (2048 bodies); undamped (projectile) and blocked bodies, zero velocity
   // components and signed zero forces among them in the first half; the second half all damped
-  // and unblocked (LocalDamper's flat loop).
+  // (LocalDamper's flat loop), with blocked bodies in its first 1000.
   Scene s;
   const GroupId projectile = *s.bodies.groups.find("projectile");
   Rng rng(7);
@@ -75,7 +75,8 @@ TEST_CASE("damping force and power per body: eq. 4.18 on damped, unblocked compo
     BodySpec b;
     b.mass = b.radius = 1;
     b.group = n < 2500 && n % 7 == 0 ? projectile : GroupId{0};
-    b.blocked = static_cast<std::uint8_t>(n < 2500 && n % 3 == 0 ? n % 8 : kFreeDof);
+    const bool blocked = n < 2500 ? n % 3 == 0 : n < 3500 && n % 5 == 0;
+    b.blocked = static_cast<std::uint8_t>(blocked ? n % 8 : kFreeDof);
     b.v = draw(n, 11);
     s.bodies.add(b);
     f.push_back(draw(n, 13));
