@@ -155,9 +155,11 @@ template <int k>
 // s[k] += coef[e][i..] (p[k][j..] - own[k]) for the sites i..i+7 (i a multiple of 8 from the
 // plane's cache-line-aligned first site) and their neighbours j = i + dx + dy row + dz plane of one
 // row (dy, dz), dx = -1, 0, 1 (the site itself left out), e counting the 26 neighbours in ascending
-// offset. The row's positions come from aligned loads (two, or three if the row starts on a line)
-// and shifts: unaligned loads of them straddled two cache lines and took a third of the sums'
-// time. q, the row's offset mod 8, follows from kRowMod8 = row mod 8 (plane is a multiple of 8).
+// offset. The row's positions come from two aligned loads and shifts: unaligned loads of them
+// straddled two cache lines and took a third of the sums' time. In a row that starts on a line
+// dx = -1 stays an unaligned load (a third aligned vector per coordinate made g++ spill: rows of
+// a length 0 mod 8 ran 1.3x slower than before). q, the row's offset mod 8, follows from
+// kRowMod8 = row mod 8 (plane is a multiple of 8).
 template <int kRowMod8, int dy, int dz>
 [[gnu::always_inline]] inline void
 addRow(const double* const* p, std::ptrdiff_t i, std::ptrdiff_t row, std::ptrdiff_t plane,
@@ -166,26 +168,23 @@ addRow(const double* const* p, std::ptrdiff_t i, std::ptrdiff_t row, std::ptrdif
   constexpr int rank = (dz + 1) * 3 + dy + 1;              // of the row, 0..8
   constexpr int e0 = rank <= 4 ? 3 * rank : 3 * rank - 1;  // its first neighbour
   constexpr int e1 = dy == 0 && dz == 0 ? e0 + 1 : e0 + 2; // its last
-  std::ptrdiff_t a = i + dy * row + dz * plane - q, before = a - kLanes, after = a + kLanes;
-  asm("" : "+r"(a), "+r"(before), "+r"(after)); // else g++ merges the loads into unaligned ones
-  Lanes v0[3], v1[3], v2[3], c, xj;
+  std::ptrdiff_t a = i + dy * row + dz * plane - q, after = a + kLanes;
+  asm("" : "+r"(a), "+r"(after)); // else g++ merges the loads into unaligned ones
+  Lanes v1[3], v2[3], c, xj;
   for (int k = 0; k < 3; ++k) load(v1[k], p[k] + a), load(v2[k], p[k] + after);
-  if constexpr (q == 0)
-    for (int k = 0; k < 3; ++k) load(v0[k], p[k] + before);
-  auto term = [&](int e, const Lanes* lo, const Lanes* hi, auto shift)
-      __attribute__((always_inline)) {
+  auto term = [&](int e, auto shift) __attribute__((always_inline)) {
     load(c, coef[e] + i);
     for (int k = 0; k < 3; ++k) {
-      shifted<decltype(shift)::value>(xj, lo[k], hi[k]);
+      if constexpr (decltype(shift)::value < 0) // a row on a line: dx = -1 from the line before
+        load(xj, p[k] + a - 1);
+      else
+        shifted<decltype(shift)::value>(xj, v1[k], v2[k]);
       s[k] += c * (xj - own[k]);
     }
   };
-  if constexpr (q == 0)
-    term(e0, v0, v1, std::integral_constant<int, 7>{});
-  else
-    term(e0, v1, v2, std::integral_constant<int, q - 1>{});
-  if constexpr (dy != 0 || dz != 0) term(e0 + 1, v1, v2, std::integral_constant<int, q>{});
-  term(e1, v1, v2, std::integral_constant<int, q + 1>{});
+  term(e0, std::integral_constant<int, q - 1>{});
+  if constexpr (dy != 0 || dz != 0) term(e0 + 1, std::integral_constant<int, q>{});
+  term(e1, std::integral_constant<int, q + 1>{});
   // Keeps g++ from building each sum as one expression of all 26 terms (TER), which loaded all 9
   // rows first and spilled them (0.73x time of the sums with it).
   asm volatile("" ::: "memory");
