@@ -234,8 +234,8 @@ bondCoefficients(std::size_t begin, std::size_t end, const std::uint32_t* __rest
     const std::uint32_t k = general[c];
     const Index i = 3 * bi[c], j = 3 * bj[c];
     const double len = bondLength(x[j] - x[i], x[j + 1] - x[i + 1], x[j + 2] - x[i + 2]);
-    // eq. 4.7: u = |xj - xi| - b0; a broken bond: 0 x F (branch-free, exact)
-    coef[c] = intact[k] * laws[law[c]].force(len - b0[c]) / len;
+    // eq. 4.7: u = |xj - xi| - b0; a broken bond: 0 (a bit select, branch-free)
+    coef[c] = blend(intact[k] != 0, laws[law[c]].force(len - b0[c]), 0.0) / len;
   }
 }
 } // namespace

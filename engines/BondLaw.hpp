@@ -11,15 +11,16 @@
 //     does not hold (k0 = A_B sigma* pi / delta is not A_B E / b0).
 #include "core/Material.hpp"
 #include "core/VectorClones.hpp"
-#include <algorithm>
-#include <cmath>
+#include <type_traits>
 
 namespace spall {
 
 // |d| of a bond with d = x_j - x_i, as every bond loop computes it: the force pass, the lattice
 // path's rupture pre-check and the rupture check must agree to the bit on u = |d| - b0 > delta.
-inline double bondLength(double dx, double dy, double dz) {
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
+// Of doubles, or of Lanes (core/VectorClones.hpp) in the lattice pass: the same operations.
+template <class T = double>
+T bondLength(std::type_identity_t<T> dx, std::type_identity_t<T> dy, std::type_identity_t<T> dz) {
+  return sqrtOf<T>(dx * dx + dy * dy + dz * dz);
 }
 
 // sin(x) for x in [0, pi], inlined and vectorisable: libm's sin was 40 % of the bond loop. Folds
@@ -27,15 +28,15 @@ inline double bondLength(double dx, double dy, double dz) {
 // largest relative error on [0, pi/2] (Remez exchange at 60 digits: 1.5e-16, 0.7 ulp); with
 // rounding at most 3 ulp from the exact sine on [0, pi/2], as the degree-21 Taylor series it
 // replaced (7 terms instead of 11; tests/test_bond_law.cpp compares with std::sin).
-inline double sinZeroToPi(double x) {
-  const double y = std::min(x, 3.141592653589793 - x), z = y * y;
+template <class T = double> T sinZeroToPi(std::type_identity_t<T> x) {
+  const T y = minOf<T>(x, 3.141592653589793 - x), z = y * y;
   constexpr double q0 = -0.16666666666666186, q1 = 0.008333333333285542,
                    q2 = -0.00019841269825056248, q3 = 2.7557316600551565e-06,
                    q4 = -2.505188027380256e-08, q5 = 1.6048095403251866e-10,
                    q6 = -7.373344513997585e-13;
   // Estrin's scheme in z (short dependency chains).
-  const double z2 = z * z, z4 = z2 * z2;
-  const double r0 = (q0 + q1 * z) + (q2 + q3 * z) * z2, r1 = (q4 + q5 * z) + q6 * z2;
+  const T z2 = z * z, z4 = z2 * z2;
+  const T r0 = (q0 + q1 * z) + (q2 + q3 * z) * z2, r1 = (q4 + q5 * z) + q6 * z2;
   return y + (y * z) * (r0 + r1 * z4);
 }
 
@@ -47,9 +48,9 @@ struct BondLaw {
   // coin flip per bond, so the branches are bit selects (core/VectorClones.hpp), not jumps: g++
   // turns `?:` on doubles into jumps, and their mispredictions dominated the bond loop. The sine is
   // evaluated for every u and kept only for 0 <= u <= delta, so its argument needs no clamp.
-  double force(double u) const {
-    const double tension = aSigma * sinZeroToPi(3.141592653589793 / delta * u);
-    return blend(u < 0, k0 * u, blend(u <= delta, tension, 0.0)); // eq. 4.14: past delta, no force
+  template <class T = double> T force(std::type_identity_t<T> u) const {
+    const T tension = aSigma * sinZeroToPi<T>(3.141592653589793 / delta * u);
+    return blend(u < 0, k0 * u, blend(u <= delta, tension, T{})); // eq. 4.14: past delta, no force
   }
   double energy(double u) const;                                                  // stored energy
   double ruptureEnergy() const { return 2 * aSigma * delta / 3.141592653589793; } // eq. 4.10

@@ -39,3 +39,8 @@ vtk_module_autoinit(TARGETS spall_engines MODULES VTK::CommonCore VTK::CommonDat
 # "control flow in loop" otherwise); nothing in spall reads errno.
 set_source_files_properties(BondForce.cpp HertzLaw.cpp HertzValidity.cpp LatticeBonds.cpp TARGET_DIRECTORY spall_engines
                             PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# The lattice pass's explicit vectors (core/VectorClones.hpp Lanes) are returned by file-local
+# inline functions: the note that 64-byte returns change the ABI in the baseline clone concerns no
+# call between files.
+set_property(SOURCE LatticeBonds.cpp TARGET_DIRECTORY spall_engines APPEND PROPERTY COMPILE_OPTIONS
+             -Wno-psabi)

@@ -4,8 +4,8 @@
 // (engines/LatticeBonds.hpp), which takes the contacts between face neighbours of a lattice block.
 // Both give it the centre distance as bondLength (engines/BondLaw.hpp) of the same x_j - x_i, so
 // they compute the same bits.
-#include <algorithm>
-#include <cmath>
+#include "core/VectorClones.hpp"
+#include <type_traits>
 
 namespace spall {
 
@@ -16,9 +16,11 @@ struct ContactLaw { // eq. 4.6 of a pair
 
 // Force on i of a pair at centre distance dist, over (x_j - x_i). The overlap is clamped, not
 // branched: in a lattice about half the candidate pairs overlap, at random.
-inline double hertzCoefficient(double dist, double reach, double law) {
-  const double overlap = std::max(reach - dist, 0.0);
-  return -law * overlap * std::sqrt(overlap) / dist;
+// Of doubles, or of Lanes (core/VectorClones.hpp) in the lattice pass: the same operations.
+template <class T = double>
+T hertzCoefficient(std::type_identity_t<T> dist, double reach, double law) {
+  const T overlap = maxOf<T>(reach - dist, T{});
+  return -law * overlap * sqrtOf<T>(overlap) / dist;
 }
 
 } // namespace spall

@@ -16,127 +16,126 @@ namespace {
 // and a face contact with it no overlap.
 constexpr double kFar = 1e100;
 
-// Slot i's length |d| and intact bit (0 or 1) for bondCoefficients.
-[[gnu::always_inline]] inline void measure(const double* __restrict x, const double* __restrict y,
-                                           const double* __restrict z, std::ptrdiff_t offset,
-                                           const std::uint16_t* __restrict bits, int d, int i,
-                                           double& len, double& intact) {
-  len = bondLength(x[i + offset] - x[i], y[i + offset] - y[i], z[i + offset] - z[i]);
-  intact = static_cast<double>((bits[i] >> d) & 1u);
-}
-
-// eq. 4.7: u = |xj - xi| - b0; a broken bond: 0 x F (branch-free, exact)
-[[gnu::always_inline]] inline double coefficient(const BondLaw& law, double b0, double len,
-                                                 double intact) {
-  return intact * law.force(len - b0) / len;
-}
-
-// What one step of planeCoefficients measures: the direction d (site offset) of a tile of sites.
-struct Tile {
-  const double *x, *y, *z;
-  std::ptrdiff_t offset;
-  const std::uint16_t* bits;
-  int d;
-};
-
-// One step of planeCoefficients: coef[i] = coefficient(len[i], intact[i]) for i in [0, m) and
-// the next tile's lengths and bits, [0, mn), into lenAhead, intactAhead, in one loop: a slot's law
-// and division beside another slot's square root, two short independent chains, so that the
-// divider (square roots and divisions) and the other units work at once (in one loop per slot, a
-// slot's chain, square root, sine, division, was too long for the out-of-order window).
-template <class Coefficient>
-[[gnu::always_inline]] inline void
-coefficientLoop(int m, int mn, const double* __restrict x, const double* __restrict y,
-                const double* __restrict z, std::ptrdiff_t offset,
-                const std::uint16_t* __restrict bits, int d, double* __restrict lenAhead,
-                double* __restrict intactAhead, const double* __restrict len,
-                const double* __restrict intact, Coefficient coefficient, double* __restrict coef) {
-  const int both = std::min(m, mn);
-  for (int i = 0; i < both; ++i) {
-    measure(x, y, z, offset, bits, d, i, lenAhead[i], intactAhead[i]);
-    coef[i] = coefficient(len[i], intact[i]);
-  }
-  for (int i = both; i < m; ++i) coef[i] = coefficient(len[i], intact[i]);
-  for (int i = both; i < mn; ++i) measure(x, y, z, offset, bits, d, i, lenAhead[i], intactAhead[i]);
-}
-
-// coefficientLoop with coefficient(len, intact) = intact F(u) / |d| of the direction's law: the
-// force on i is coef (x_j - x_i). The arithmetic is the general path's (BondForce.cpp
-// bondCoefficients) operation for operation. With a contact law (a face direction of a block that
-// takes its face contacts), plus the pair's Hertz coefficient, HertzLaw's to the bit
-// (engines/HertzContact.hpp: the same |d|). A free function over restrict pointers kept out of
-// line, so that g++ 12 vectorises it (structure of arrays, contiguous loads), at the CPU's vector
-// width (core/VectorClones.hpp). Two sites without a body give 0 / 0: only sites without a body
-// read that coefficient.
-[[gnu::noinline, SPALL_VECTOR_CLONES]] void
-bondCoefficients(int m, int mn, const double* __restrict x, const double* __restrict y,
-                 const double* __restrict z, std::ptrdiff_t offset,
-                 const std::uint16_t* __restrict bits, int d, double* __restrict lenAhead,
-                 double* __restrict intactAhead, const double* __restrict len,
-                 const double* __restrict intact, BondLaw law, double b0, const ContactLaw* contact,
-                 double* __restrict coef) {
-  if (contact)
-    coefficientLoop(
-        m, mn, x, y, z, offset, bits, d, lenAhead, intactAhead, len, intact,
-        [&, c = *contact](double l, double in) {
-          return coefficient(law, b0, l, in) + hertzCoefficient(l, c.reach, c.coef);
-        },
-        coef);
-  else
-    coefficientLoop(
-        m, mn, x, y, z, offset, bits, d, lenAhead, intactAhead, len, intact,
-        [&](double l, double in) { return coefficient(law, b0, l, in); }, coef);
-}
-
-// coef[d][i] = bondCoefficients' coefficient of the bond from site i to site i + offset[d], for
-// the sites [0, n) of a plane and the directions d in the bit set dirs; contact[d] the face
-// contact law of direction d or null. In tiles of sites, per tile all directions (a tile's
-// positions stay in L1), the next step's lengths measured beside the current step's coefficients
-// across the tiles and directions (one pipeline per plane: per direction it would start and drain
-// 13 times).
-void planeCoefficients(int n, const double* x, const double* y, const double* z,
-                       const std::ptrdiff_t* offset, const std::uint16_t* bits, unsigned dirs,
-                       const BondLaw* law, const double* b0, const ContactLaw* const* contact,
-                       double* const* coef) {
-  constexpr int kTile = 256; // 128 and 384 were slower
-  alignas(64) double buffers[4][kTile];
-  double *len = buffers[0], *intact = buffers[1], *lenAhead = buffers[2], *intactAhead = buffers[3];
-  std::array<int, LatticeBonds::kForward> order;
-  int directions = 0;
-  for (int d = 0; d < LatticeBonds::kForward; ++d)
-    if ((dirs >> d) & 1u) order[directions++] = d;
-  const int steps = (n + kTile - 1) / kTile * directions;
-  auto tile = [&](int k, int& m) { // step k: tile k / directions, direction order[k % directions]
-    const int first = k / directions * kTile, d = order[k % directions];
-    m = k < steps ? std::min(kTile, n - first) : 0;
-    return Tile{x + first, y + first, z + first, offset[d], bits + first, d};
-  };
-  int m;
-  Tile t = tile(0, m);
-  for (int i = 0; i < m; ++i) measure(t.x, t.y, t.z, t.offset, t.bits, t.d, i, len[i], intact[i]);
-  for (int k = 0; k < steps; ++k) {
-    int mn;
-    const Tile next = tile(k + 1, mn);
-    bondCoefficients(m, mn, next.x, next.y, next.z, next.offset, next.bits, next.d, lenAhead,
-                     intactAhead, len, intact, law[t.d], b0[t.d], contact[t.d],
-                     coef[t.d] + (t.x - x));
-    std::swap(len, lenAhead), std::swap(intact, intactAhead);
-    t = next, m = mn;
-  }
-}
-
-// Eight doubles as one value (a GCC vector: one zmm register, or two ymm / four xmm in the narrower
-// clones); unaligned loads and stores through a vector type of 8-byte alignment.
-using Lanes = double __attribute__((vector_size(64)));
+// Unaligned loads and stores of Lanes (core/VectorClones.hpp) through a vector type of 8-byte
+// alignment; by reference (a function returning a 64-byte vector changes the ABI in the baseline
+// clone).
 using UnalignedLanes = double __attribute__((vector_size(64), aligned(8), may_alias));
-constexpr int kLanes = 8;
-// (By reference: a function returning a 64-byte vector changes the ABI in the baseline clone.)
 inline const Lanes& load(Lanes& v, const double* p) {
   v = *reinterpret_cast<const UnalignedLanes*>(p);
   return v;
 }
 inline void store(double* p, const Lanes& v) {
   *reinterpret_cast<UnalignedLanes*>(p) = v;
+}
+
+// eq. 4.7: u = |xj - xi| - b0; a broken bond: 0 (a bit select, branch-free). Of doubles or Lanes.
+template <class T, class Intact>
+[[gnu::always_inline]] inline T coefficient(const BondLaw& law, double b0, T len, Intact intact) {
+  return blend(intact, law.force<T>(len - b0), T{}) / len;
+}
+
+// G directions of one bondCoefficients loop: site offset, bit in the intact bits, law, b0 and
+// where the plane's coefficients go.
+template <int G> struct Directions {
+  std::array<std::ptrdiff_t, G> offset;
+  std::array<int, G> bit;
+  std::array<BondLaw, G> law;
+  std::array<double, G> b0;
+  std::array<double*, G> coef;
+};
+
+// coef[g][i] = intact F(u) / |d| of the bond from site i to site i + offset[g], for the sites
+// [0, n) of a plane (n a multiple of 8) and G directions, the first C of them face directions of a
+// block that takes its face contacts: plus the pair's Hertz coefficient, HertzLaw's to the bit
+// (engines/HertzContact.hpp: the same |d|). The force on i is coef (x_j - x_i). The arithmetic is
+// the general path's (BondForce.cpp bondCoefficients) operation for operation, written with
+// explicit Lanes (g++'s own vectorisation of the loop took 32 slots per iteration, from the 16-bit
+// intact bits, and spilled). The G directions share the own sites' loads and bits. In chunks of
+// sites, each iteration computes the law and division of 8 slots and the square roots of the 8
+// slots one chunk ahead: short independent chains, so that the divider (square roots and
+// divisions) and the other units work at once. A free function over restrict pointers kept out of
+// line, cloned per vector width (core/VectorClones.hpp). Two sites without a body give 0 / 0: only
+// sites without a body read that coefficient.
+template <int G, int C>
+[[gnu::noinline, SPALL_VECTOR_CLONES]] void
+bondCoefficients(int n, const double* __restrict x, const double* __restrict y,
+                 const double* __restrict z, const std::uint16_t* __restrict bits,
+                 Directions<G> dir, ContactLaw contact) {
+  constexpr int kChunk = 128;
+  alignas(64) double lengths[2][G][kChunk];
+  auto measure = [&](int i, double(*len)[kChunk], int at) {
+    Lanes xi, yi, zi, xj, yj, zj;
+    load(xi, x + i), load(yi, y + i), load(zi, z + i);
+    for (int g = 0; g < G; ++g) {
+      const std::ptrdiff_t o = dir.offset[g] + i;
+      store(len[g] + at,
+            bondLength<Lanes>(load(xj, x + o) - xi, load(yj, y + o) - yi, load(zj, z + o) - zi));
+    }
+  };
+  auto coefficients = [&](int i, double(*len)[kChunk], int at) {
+    LaneMask b;
+    for (int l = 0; l < kLanes; ++l) b[l] = bits[i + l];
+    for (int g = 0; g < G; ++g) {
+      Lanes l;
+      load(l, len[g] + at);
+      Lanes c = coefficient(dir.law[g], dir.b0[g], l, (b & std::int64_t{1} << dir.bit[g]) != 0);
+      if (g < C) c += hertzCoefficient<Lanes>(l, contact.reach, contact.coef);
+      store(dir.coef[g] + i, c);
+    }
+  };
+  for (int i = 0; i < std::min(kChunk, n); i += kLanes) measure(i, lengths[0], i);
+  for (int c = 0, p = 0; c < n; c += kChunk, p ^= 1) {
+    const int m = std::min(kChunk, n - c), ahead = std::clamp(n - c - kChunk, 0, kChunk);
+    int i = 0;
+    for (; i < ahead; i += kLanes)
+      measure(c + kChunk + i, lengths[p ^ 1], i), coefficients(c + i, lengths[p], i);
+    for (; i < m; i += kLanes) coefficients(c + i, lengths[p], i);
+  }
+}
+
+// bondCoefficients for the directions ds[0, G), the first C with the face contact law.
+template <int G, int C>
+void directionCoefficients(int n, const double* x, const double* y, const double* z,
+                           const std::uint16_t* bits, const int* ds, const std::ptrdiff_t* offset,
+                           const BondLaw* law, const double* b0, const ContactLaw& contact,
+                           double* const* coef) {
+  Directions<G> dir;
+  for (int g = 0; g < G; ++g) {
+    const int d = ds[g];
+    dir.offset[g] = offset[d], dir.bit[g] = d, dir.law[g] = law[d], dir.b0[g] = b0[d];
+    dir.coef[g] = coef[d];
+  }
+  bondCoefficients<G, C>(n, x, y, z, bits, dir, contact);
+}
+
+// coef[d][i] = bondCoefficients' coefficient of direction d, for the sites [0, n) of a plane and
+// the directions d in the bit set dirs, those in faces with the face contact law. Two directions
+// per loop: each face direction with a plain one, then the plain ones. Measured in a driver over
+// the 49^3 bench block's grid against one direction per loop (in tiles of 256 sites x 13
+// directions): 0.88-0.90x; the face directions paired with each other 0.90, three directions per
+// loop 0.92, six and seven 0.95, all 13 1.03; chunks of 256 / 512 sites 1.015 / 1.05x those of 128.
+void planeCoefficients(int n, const double* x, const double* y, const double* z,
+                       const std::ptrdiff_t* offset, const std::uint16_t* bits, unsigned dirs,
+                       unsigned faces, const BondLaw* law, const double* b0,
+                       const ContactLaw& contact, double* const* coef) {
+  std::array<int, LatticeBonds::kForward> face, plain, order;
+  int faceCount = 0, plainCount = 0, count = 0;
+  for (int d = 0; d < LatticeBonds::kForward; ++d)
+    if ((dirs >> d) & 1u) ((faces >> d) & 1u ? face[faceCount++] : plain[plainCount++]) = d;
+  for (int k = 0; k < std::max(faceCount, plainCount); ++k) { // the face ones first in a pair
+    if (k < faceCount) order[count++] = face[k];
+    if (k < plainCount) order[count++] = plain[k];
+  }
+  for (int k = 0; k < count; k += 2) {
+    auto isFace = [&](int j) { return j < count && ((faces >> order[j]) & 1u); };
+    const int withFace = isFace(k) + isFace(k + 1);
+    const auto run = k + 1 == count
+                         ? (withFace ? directionCoefficients<1, 1> : directionCoefficients<1, 0>)
+                     : withFace == 2 ? directionCoefficients<2, 2>
+                     : withFace      ? directionCoefficients<2, 1>
+                                     : directionCoefficients<2, 0>;
+    run(n, x, y, z, bits, order.data() + k, offset, law, b0, contact, coef);
+  }
 }
 
 // out = the 8 doubles from lane k (0 <= k <= 8) of the 16 in a and b: an unaligned vector taken
@@ -494,21 +493,23 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
   const std::uint16_t* bits = intact_.data();
   const std::uint32_t* site = site_.data();
   const std::ptrdiff_t plane = plane_, row = row_;
-  std::array<const ContactLaw*, kForward> contact{}; // of the directions that add the contacts
-  unsigned upward = 0;                               // the directions that reach the plane above
+  unsigned faces = 0;  // the directions whose coefficients add the contacts
+  unsigned upward = 0; // the directions that reach the plane above
   for (int d = 0; d < kForward; ++d) {
-    if (contacts_ && isFace(offset_[d])) contact[d] = &contact_;
+    if (contacts_ && isFace(offset_[d])) faces |= 1u << d;
     if (dz_[d]) upward |= 1u << d;
   }
   // Slabs of planes: each computes the coefficients of its planes and those of the plane below
   // that reach up into the slab (every bond once, those twice), two planes at a time, then sums
   // its sites' bonds.
   // Coefficients do not depend on the split, so neither do the forces: slabs follow the threads.
-  // Per plane only the sites from row 0 to row ny - 1 are computed: the halo rows before and after
-  // them, and the halo plane below the block, hold only bonds without a body, F / |d| = 0 (the
-  // rows stay as the window was allocated, zero; the plane is zero-filled). A plane's loops start
-  // at its first site, on a cache line (firstSite_; the arrays 64-byte aligned).
+  // Per plane only the sites from row 0 to row ny - 1 are computed (the coefficients up to 7 halo
+  // sites further, on whole vectors: slots, 0 where the other end is a body): the halo rows before
+  // and after them, and the halo plane below the block, hold only bonds without a body, F / |d| =
+  // 0 (the rows stay as the window was allocated, zero; the plane is zero-filled). A plane's loops
+  // start at its first site, on a cache line (firstSite_; the arrays 64-byte aligned).
   const std::ptrdiff_t firstSite = firstSite_, planeSites = row * (ny - 1) + nx;
+  const std::ptrdiff_t slots = (planeSites + kLanes - 1) / kLanes * kLanes;
   const int slabs = std::min(nz, 2 * ThreadLimit::active());
   parallelFor(
       static_cast<std::size_t>(slabs),
@@ -531,11 +532,11 @@ void LatticeBonds::addForces(const Vec3* x, Vec3* f) {
           for (int d = 0; d < kForward; ++d) out[d] = coefOf(Z, d) + firstSite;
           if (Z == 0) {
             for (int d = 0; d < kForward; ++d)
-              if ((dirs >> d) & 1u) std::fill_n(out[d], planeSites, 0.0);
+              if ((dirs >> d) & 1u) std::fill_n(out[d], slots, 0.0);
           } else {
-            planeCoefficients(static_cast<int>(planeSites), xs + s0, ys + s0, zs + s0,
-                              offset_.data(), bits + s0, dirs, law_.data(), b0_.data(),
-                              contact.data(), out.data());
+            planeCoefficients(static_cast<int>(slots), xs + s0, ys + s0, zs + s0, offset_.data(),
+                              bits + s0, dirs, faces, law_.data(), b0_.data(), contact_,
+                              out.data());
           }
           if (Z == z0) continue;
           // All sites from the plane's first to its last, the halo columns between its rows

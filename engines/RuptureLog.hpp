@@ -5,8 +5,6 @@
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
 #include <memory>
-#include <string>
-#include <vector>
 
 namespace spall {
 
@@ -23,7 +21,6 @@ public:
 private:
   std::unique_ptr<AtomicFile> file_;
   std::size_t written_ = 0;
-  std::vector<std::string> blocks_; // rows being formatted (step)
 };
 
 } // namespace spall

@@ -6,6 +6,7 @@
 #include <boost/serialization/string.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <thread>
 
 namespace mpi = boost::mpi;
@@ -27,7 +28,7 @@ struct Report {
 
 int coordinate(const mpi::communicator& world, const Sweep& s, bool progress) {
   checkRuns(s, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  createOutput(s);
+  std::filesystem::create_directories(s.output);
   Coordinator c(s, static_cast<std::size_t>(world.size()));
   ProgressPrinter printer(progress, c, static_cast<std::size_t>(world.size()));
   int workers = world.size() - 1;
