@@ -28,6 +28,8 @@
 //                    after a fracture): the rebuild must not grow with the space they span
 //   BM_RuptureCommit BondForce::step alone (rupture search and commit) on BM_Rk4StepBreak's block
 //                    at its committed state: the rupture cost without the force passes
+//   BM_RuptureLog    RuptureLog::step writing the ruptures of BM_RuptureCommit's commit (about a
+//                    third of the block's bonds) to ruptures.csv in the temporary directory
 //   BM_Rk4StepBreak  the RK4 step of a block stretched isotropically so that u = 0.8 delta_face
 //                    for face bonds; with the default pair_distance reading delta grows like
 //                    sqrt(b0), so corner bonds reach 0.8 3^(1/4) = 1.05 of their delta and all
@@ -61,6 +63,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <malloc.h>
 #include <map>
@@ -398,6 +401,43 @@ void BM_RuptureCommit(benchmark::State& st) {
   st.counters["ns_per_rupture"] = 1e9 * total / breaks;
 }
 
+// RuptureLog::step on the events of BM_RuptureCommit's commit: formatting and writing their rows.
+void BM_RuptureLog(benchmark::State& st) {
+  const int threads = static_cast<int>(st.range(1));
+  ThreadLimit limit(threads);
+  Fixture& fx = fixture(static_cast<int>(st.range(0)), Kind::Break);
+  Scene& s = fx.scene;
+  fx.restore();
+  fx.engine<BondForce>().step(s);
+  const std::string dir = s.outputDir;
+  s.outputDir = (std::filesystem::temp_directory_path() / "spall_bench_rupture_log").string();
+  std::filesystem::create_directories(s.outputDir);
+  Config cfg;
+  Params p(cfg, "rupture_log");
+  double total = 0;
+  for (auto _ : st) {
+    auto log = Registry::global().create("rupture_log", p);
+    Ruptures events;
+    std::swap(events, s.ruptures); // the log starts before them
+    log->setup(s);
+    std::swap(events, s.ruptures);
+    perf().enable();
+    const auto t0 = Clock::now();
+    log->step(s);
+    const auto t1 = Clock::now();
+    perf().disable();
+    st.SetIterationTime(seconds(t0, t1));
+    total += seconds(t0, t1);
+  }
+  const double rows = static_cast<double>(s.ruptures.size());
+  std::filesystem::remove_all(s.outputDir);
+  s.outputDir = dir;
+  fx.restore();
+  sizeCounters(st, fx, threads);
+  st.counters["rows"] = rows;
+  st.counters["ns_per_row"] = 1e9 * total / static_cast<double>(st.iterations()) / rows;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Memory: resident set growth from building the 49^3 RK4 scene and running a few steps.
 
@@ -524,6 +564,12 @@ void sizesAndThreads(benchmark::internal::Benchmark* b) {
 }
 
 // The scaling row: about 1M particles, one repetition (a step takes about a second).
+// The 49^3 block at 1 and 2 threads, 3 repetitions, in ms: the commit and log of its ruptures.
+void ruptureBlock(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"sites", "threads"})->Args({49, 1})->Args({49, 2});
+  b->UseManualTime()->Repetitions(3)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+}
+
 void million(benchmark::internal::Benchmark* b) {
   b->ArgNames({"sites", "threads"})->Args({106, 1})->Args({106, 2});
   b->UseManualTime()->Repetitions(1)->Iterations(3);
@@ -559,14 +605,8 @@ BENCHMARK(BM_ColliderRebuild)
     ->Repetitions(3)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.5);
-BENCHMARK(BM_RuptureCommit)
-    ->ArgNames({"sites", "threads"})
-    ->Args({49, 1})
-    ->Args({49, 2})
-    ->UseManualTime()
-    ->Repetitions(3)
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(0.5);
+BENCHMARK(BM_RuptureCommit)->Apply(ruptureBlock);
+BENCHMARK(BM_RuptureLog)->Apply(ruptureBlock);
 BENCHMARK(BM_VerletStep)->Apply(million)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Rk4Step)->Apply(million)->Unit(benchmark::kMillisecond);
 

@@ -5,6 +5,8 @@
 #include "core/Config.hpp"
 #include "core/Engine.hpp"
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace spall {
 
@@ -21,6 +23,7 @@ public:
 private:
   std::unique_ptr<AtomicFile> file_;
   std::size_t written_ = 0;
+  std::vector<std::string> blocks_; // rows being formatted (step)
 };
 
 } // namespace spall

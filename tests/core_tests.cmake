@@ -21,7 +21,8 @@ add_executable(test_core
   ${CMAKE_CURRENT_LIST_DIR}/test_microstructure.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_rk4_order.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_rng.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_rupture_limit.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_rupture_limit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_rupture_log.cpp)
 target_link_libraries(test_core PRIVATE spall Catch2::Catch2WithMain)
 catch_discover_tests(test_core)
 # The names of the SPALL_REGISTER_ENGINE lines in engines/*.cpp, for test_config: every one must be

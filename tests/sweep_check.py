@@ -294,6 +294,15 @@ def test_bad():
         good = rc == 1 and len(lines) == 1 and text in lines[0] and not os.path.exists(out)
         print(("ok  " if good else "FAIL"), f"{' '.join(args)}: rc={rc}: {se.strip()}")
         ok &= good
+    # sweep.output an existing file: one error line, the file unchanged.
+    taken = os.path.join(d, "taken")
+    open(taken, "w").write("mine\n")
+    rc, so, se = run([SWEEP, sweep_file(os.path.join(d, "taken.ini"), taken), "--no-progress"])
+    lines = se.strip().splitlines()
+    good = rc == 1 and len(lines) == 1 and f"sweep.output: cannot create directory '{taken}'" in \
+        lines[0] and open(taken).read() == "mine\n"
+    print(("ok  " if good else "FAIL"), f"sweep.output is a file: rc={rc}: {se.strip()}")
+    ok &= good
     if not ok:
         sys.exit(1)
 

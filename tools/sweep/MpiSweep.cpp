@@ -6,7 +6,6 @@
 #include <boost/serialization/string.hpp>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <thread>
 
 namespace mpi = boost::mpi;
@@ -28,7 +27,7 @@ struct Report {
 
 int coordinate(const mpi::communicator& world, const Sweep& s, bool progress) {
   checkRuns(s, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  std::filesystem::create_directories(s.output);
+  createOutput(s);
   Coordinator c(s, static_cast<std::size_t>(world.size()));
   ProgressPrinter printer(progress, c, static_cast<std::size_t>(world.size()));
   int workers = world.size() - 1;

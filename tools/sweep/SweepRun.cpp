@@ -221,4 +221,12 @@ void checkRuns(const Sweep& s, int slots) {
                     todo[static_cast<std::size_t>(first - errors.begin())]->name + ")");
 }
 
+void createOutput(const Sweep& s) {
+  std::error_code ec;
+  fs::create_directories(s.output, ec);
+  if (ec || !fs::is_directory(s.output, ec))
+    throw ConfigError("sweep.output: cannot create directory '" + s.output +
+                      "': " + (ec ? ec.message() : "not a directory"));
+}
+
 } // namespace spall::sweep

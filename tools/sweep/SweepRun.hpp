@@ -28,4 +28,7 @@ RunOutcome executeRun(const Sweep& s, const RunSpec& r, int rank = 0);
 // from the sweep's [set] or axes.
 void checkRuns(const Sweep& s, int slots);
 
+// Creates sweep.output and its parents; ConfigError (one line) if it cannot be a directory.
+void createOutput(const Sweep& s);
+
 } // namespace spall::sweep

@@ -32,7 +32,7 @@ const char* kUsage = "spall-sweep sweep.ini [--jobs N|auto] [--threads T] [--lis
 
 int runLocal(const Sweep& s, int jobs, bool progress) {
   checkRuns(s, jobs);
-  fs::create_directories(s.output);
+  createOutput(s);
   Coordinator c(s, static_cast<std::size_t>(jobs));
   ProgressPrinter printer(progress, c, static_cast<std::size_t>(jobs));
   {
@@ -93,7 +93,7 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (vm.count("tables")) {
-    fs::create_directories(s.output);
+    createOutput(s);
     return finishSweep(s, Coordinator(s, 1));
   }
   if (launchedByMpi()) return runMpi(argc, argv, s, progress);
