@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace spall {
 
@@ -33,6 +34,16 @@ LatticeReport latticeGeometry(const LatticeSpec& spec) {
     throw ConfigError("lattice: box / spacing gives " + shortNumber(sites) +
                       " sites, more than the limit of " +
                       shortNumber(static_cast<double>(kMaxLatticeSites)));
+  // Positions of magnitude M carry a rounding of eps M, which must stay below 1e-8 of the spacing
+  // for the bonds' stretches to be resolved (docs/model.md §3): a box within ~5 m of the origin
+  // at a = 116 nm; far beyond, neighbouring sites even round to one position.
+  const double far =
+      spec.origin.cwiseAbs().cwiseMax((spec.origin + spec.size).cwiseAbs()).maxCoeff();
+  if (!(far * std::numeric_limits<double>::epsilon() <= 1e-8 * rep.spacing))
+    throw ConfigError("lattice: sites " + shortNumber(rep.spacing) + " m apart at " +
+                      shortNumber(far) +
+                      " m from the origin: positions (16 digits) cannot "
+                      "resolve the bonds' stretches; put lattice.origin nearer to 0");
   for (int d = 0; d < 3; ++d)
     rep.cells[d] = static_cast<int>(std::max(1.0, std::round(spec.size[d] / rep.spacing)));
   rep.sites = static_cast<std::size_t>(sites);

@@ -136,6 +136,7 @@ R "sphere material undefined" "sphere.tip.material" good.ini --set sphere.tip.ra
 # Derived counts and memory.
 R "lattice sites overflow" "sites, more than the limit" good.ini --set lattice.radius=1e-14
 R "lattice count too large" "lattice.count" good.ini --set lattice.count=100000000000
+R "lattice far from the origin" "lattice: sites 1.16e-07 m apart at 1e+10 m from the origin" good.ini --set "lattice.origin=1e10 0 0"
 R "memory estimate" "of memory is available" good.ini --set lattice.radius=6.34e-10
 R "threads wrap" "run.threads" good.ini --set run.threads=4294967297
 R "--threads negative" "--threads" good.ini --threads -1
