@@ -65,7 +65,10 @@ if kill_midway "$work/killed/energy.csv.tmp*" "$run" killed.ini --threads 1 --no
 fi
 
 # 2. kill -9 during a rerun over a finished run.
-smoke=(--preset smoke --no-progress --threads 1 --set run.output="$work/nano" --set indenter_load.p_max=2e-4)
+# A ramp of 40 ns (about 2.5 s on one idle core): the smoke preset's own schedule ended within
+# the 0.3 s the kill waits once the bond pass was fast (0.26 s, so the rerun finished unkilled).
+smoke=(--preset smoke --no-progress --threads 1 --set run.output="$work/nano" --set indenter_load.p_max=2e-4
+  --set indenter_load.ramp_time=4e-8)
 "$nano" "${smoke[@]}" >/dev/null 2>&1 || bad "the nanoindentation run failed"
 "$analyze" nano/ph.csv >/dev/null || bad "spall-analyze refuses a finished run"
 if kill_midway "$work/nano/ph.csv.tmp*" "$nano" "${smoke[@]}" --overwrite; then
