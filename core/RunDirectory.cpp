@@ -47,6 +47,17 @@ void removeEmptyParents(const fs::path& root, fs::path p) {
        p = p.parent_path())
     if (!fs::is_empty(p, ec) || ec || !fs::remove(p, ec)) break;
 }
+
+// The replaced run's directory under an overwriting run's: kReplaced + ".tmp<pid>".
+constexpr const char* kReplaced = ".replaced";
+
+// Moves `from` to `to`, creating to's directories; false if it failed.
+bool moveFile(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::create_directories(to.parent_path(), ec);
+  fs::rename(from, to, ec);
+  return !ec;
+}
 } // namespace
 
 bool isFinishedRun(const std::string& dir) {
@@ -75,22 +86,33 @@ RunDirectory::RunDirectory(std::string dir, bool overwrite, bool resume) : dir_(
   if (ec || !fs::is_directory(root))
     throw ConfigError("cannot create output directory '" + dir_ +
                       "': " + (ec ? ec.message() : "not a directory"));
-  if (isFinishedRun(dir_)) {
+  if (isFinishedRun(dir_)) { // moved into a directory named as this process's temporary
     const auto old = listedFiles(root / kCompletionMarker);
-    if (!fs::remove(root / kCompletionMarker, ec) || ec)
-      throw ConfigError("cannot remove '" + (root / kCompletionMarker).string() +
-                        "' to overwrite the run: " + ec.message());
+    const fs::path aside = root / temporaryPath(kReplaced);
+    if (!moveFile(root / kCompletionMarker, aside / kCompletionMarker))
+      throw ConfigError("cannot move '" + (root / kCompletionMarker).string() +
+                        "' aside to overwrite the run");
+    aside_ = aside.string();
     for (const auto& name : old) {
       if (!insideRun(name)) continue;
-      fs::remove(root / name, ec);
+      moveFile(root / name, aside / name);
       removeEmptyParents(root, root / name);
     }
   }
+  // Temporaries of processes that no longer exist: files, and the replaced runs of overwrites
+  // that were killed during their setup (the overwrite was asked for).
+  std::vector<fs::path> stale;
   for (auto it = fs::recursive_directory_iterator(root, ec);
        !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    const long owner = temporaryOwner(it->path().filename().string());
-    if (owner > 0 && it->is_regular_file(ec) && !processAlive(owner)) fs::remove(it->path(), ec);
+    const std::string name = it->path().filename().string();
+    const long owner = temporaryOwner(name);
+    const bool replaced = it->is_directory(ec) && name.rfind(kReplaced, 0) == 0;
+    if (owner > 0 && (it->is_regular_file(ec) || replaced) && !processAlive(owner)) {
+      stale.push_back(it->path());
+      it.disable_recursion_pending();
+    }
   }
+  for (const auto& p : stale) fs::remove_all(p, ec);
   forgetCommittedFiles();
   if (resume) // the files of the run so far (not this process's temporaries)
     for (auto it = fs::recursive_directory_iterator(root, ec);
@@ -99,9 +121,30 @@ RunDirectory::RunDirectory(std::string dir, bool overwrite, bool resume) : dir_(
         noteCommitted(it->path().string());
 }
 
-void RunDirectory::discardIfNew() {
+void RunDirectory::abandon() {
   std::error_code ec;
   if (created_) fs::remove_all(dir_, ec);
+  if (created_ || aside_.empty()) return;
+  const fs::path root(dir_), aside(aside_);
+  for (const auto& f : committedFiles()) {
+    fs::remove(f, ec);
+    removeEmptyParents(root, f);
+  }
+  std::vector<fs::path> replaced;
+  for (auto it = fs::recursive_directory_iterator(aside, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+    if (it->is_regular_file(ec) && it->path().filename() != kCompletionMarker)
+      replaced.push_back(it->path().lexically_relative(aside));
+  for (const auto& rel : replaced) moveFile(aside / rel, root / rel);
+  moveFile(aside / kCompletionMarker, root / kCompletionMarker); // last: the run is whole again
+  fs::remove_all(aside, ec);
+  aside_.clear();
+}
+
+void RunDirectory::dropReplaced() {
+  std::error_code ec;
+  if (!aside_.empty()) fs::remove_all(aside_, ec);
+  aside_.clear();
 }
 
 std::vector<std::string> RunDirectory::files() const {

@@ -89,11 +89,12 @@ void Runner::execute() {
     else if (energyGuard_)
       creation_.start(scene_.energy(), elasticEnergyScale(scene_));
     total = duration_ ? stepsFor(*duration_, scene_.dt) : steps_;
-  } catch (...) { // a setup error leaves no run directory behind
+  } catch (...) { // a setup error leaves the directory as it was
     scene_ = Scene();
-    dir_->discardIfNew();
+    dir_->abandon();
     throw;
   }
+  dir_->dropReplaced();
   const bool tty = progress_ && ::isatty(2);
   auto lastPrint = t0;
   auto lastCheckpoint = t0;

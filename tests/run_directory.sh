@@ -5,7 +5,9 @@
 #  2. kill -9 during a rerun (--overwrite) over a finished run: no summary.json, and
 #     spall-analyze reports the directory incomplete;
 #  3. a full disk (a small tmpfs, where this test may mount one): one error line, exit 1, no
-#     summary.json, and every file under a final name complete.
+#     summary.json, and every file under a final name complete;
+#  4. a rerun (--overwrite) over a finished run that is refused at setup: one error line, and the
+#     finished run's files as they were.
 # Usage: run_directory.sh <spall-run> <spall-nanoindent> <spall-analyze> <work dir>
 set -u
 run=$1 nano=$2 analyze=$3 work=$4
@@ -78,6 +80,17 @@ if kill_midway "$work/nano/ph.csv.tmp*" "$nano" "${smoke[@]}" --overwrite; then
   grep -q "not part of a finished run\|cannot read" err.txt || bad "spall-analyze: $(cat err.txt)"
   echo "ok   kill -9 during a rerun over a finished run: no summary.json; $(cat err.txt)"
 fi
+
+# 4. An overwrite refused at setup (a bond law the doubles cannot carry) keeps the finished run.
+cp whole/summary.json whole.summary
+before=$(digest whole)
+"$run" whole.ini --threads 1 --no-progress --overwrite --set material.0.E=1e308 >/dev/null 2>err.txt
+rc=$?
+[ "$rc" -eq 1 ] && [ "$(wc -l < err.txt)" -eq 1 ] || bad "refused overwrite: exit $rc, $(cat err.txt)"
+cmp -s whole/summary.json whole.summary || bad "refused overwrite: summary.json changed or gone"
+[ "$(digest whole)" == "$before" ] || bad "refused overwrite: the finished run's files changed"
+[ -z "$(find whole -name '.replaced*')" ] || bad "refused overwrite: left $(find whole -name '.replaced*')"
+echo "ok   overwrite refused at setup: the finished run kept ($(digest whole | wc -l) files); $(cat err.txt)"
 
 # 3. A full disk: at a VTK frame (100k) and at a CSV (400k).
 mkdir -p tmpfs
