@@ -217,6 +217,18 @@ double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
+// One timed iteration: runs work with perf recording (SPALL_BENCH_PERF_CONTROL) and the clock
+// around it only, sets the iteration's manual time and returns it in seconds.
+template <class Work> double timedIteration(benchmark::State& st, Work&& work) {
+  perf().enable();
+  const auto t0 = Clock::now();
+  work();
+  const auto t1 = Clock::now();
+  perf().disable();
+  st.SetIterationTime(seconds(t0, t1));
+  return seconds(t0, t1);
+}
+
 void sizeCounters(benchmark::State& st, const Fixture& f, int threads) {
   st.counters["particles"] = static_cast<double>(f.scene.bodies.size());
   st.counters["bonds"] = static_cast<double>(f.scene.bonds.size());
@@ -239,14 +251,8 @@ template <class E> double timeForceEngine(benchmark::State& st, Fixture*& fxOut)
   engine.addForces(s, state, f.data()); // untimed: first touches (see runSteps)
   double total = 0;
   for (auto _ : st) {
-    perf().enable();
-    const auto t0 = Clock::now();
-    engine.addForces(s, state, f.data());
-    const auto t1 = Clock::now();
-    perf().disable();
+    total += timedIteration(st, [&] { engine.addForces(s, state, f.data()); });
     benchmark::ClobberMemory();
-    st.SetIterationTime(seconds(t0, t1));
-    total += seconds(t0, t1);
   }
   benchmark::DoNotOptimize(f.data());
   sizeCounters(st, fx, threads);
@@ -288,13 +294,7 @@ void runSteps(benchmark::State& st, Kind kind) {
   double total = 0, breaks = 0;
   for (auto _ : st) {
     fx.restore();
-    perf().enable();
-    const auto t0 = Clock::now();
-    s.step();
-    const auto t1 = Clock::now();
-    perf().disable();
-    st.SetIterationTime(seconds(t0, t1));
-    total += seconds(t0, t1);
+    total += timedIteration(st, [&] { s.step(); });
     breaks += static_cast<double>(s.ruptures.size());
   }
   fx.restore();
@@ -359,13 +359,7 @@ void BM_ColliderRebuild(benchmark::State& st) {
   fx.restore();
   double total = 0;
   for (auto _ : st) {
-    perf().enable();
-    const auto t0 = Clock::now();
-    collider.rebuild(fx.scene);
-    const auto t1 = Clock::now();
-    perf().disable();
-    st.SetIterationTime(seconds(t0, t1));
-    total += seconds(t0, t1);
+    total += timedIteration(st, [&] { collider.rebuild(fx.scene); });
   }
   sizeCounters(st, fx, threads);
   st.counters["ms_per_rebuild"] = 1e3 * total / static_cast<double>(st.iterations());
@@ -385,13 +379,7 @@ void BM_RuptureCommit(benchmark::State& st) {
   double total = 0, breaks = 0;
   for (auto _ : st) {
     fx.restore();
-    perf().enable();
-    const auto t0 = Clock::now();
-    engine.step(fx.scene);
-    const auto t1 = Clock::now();
-    perf().disable();
-    st.SetIterationTime(seconds(t0, t1));
-    total += seconds(t0, t1);
+    total += timedIteration(st, [&] { engine.step(fx.scene); });
     breaks += static_cast<double>(fx.scene.ruptures.size());
   }
   fx.restore();
@@ -421,13 +409,7 @@ void BM_RuptureLog(benchmark::State& st) {
     std::swap(events, s.ruptures); // the log starts before them
     log->setup(s);
     std::swap(events, s.ruptures);
-    perf().enable();
-    const auto t0 = Clock::now();
-    log->step(s);
-    const auto t1 = Clock::now();
-    perf().disable();
-    st.SetIterationTime(seconds(t0, t1));
-    total += seconds(t0, t1);
+    total += timedIteration(st, [&] { log->step(s); });
   }
   const double rows = static_cast<double>(s.ruptures.size());
   std::filesystem::remove_all(s.outputDir);
