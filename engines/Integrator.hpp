@@ -25,6 +25,13 @@ enum class Layout : std::uint8_t {
   FlatBlocked // the same with each component's blocked bit from blocked3[3 i + k]
 };
 
+// The acceleration of component j of a flat chunk (BodyChunks) whose bodies have the mass `mass`:
+// acceleration()'s operations with the blocked bit from blocked3[j] (FlatBlocked).
+template <Layout L>
+inline double flatAcceleration(double f, double mass, const std::uint8_t* blocked3, std::size_t j) {
+  return L == Layout::Flat ? f / mass : acceleration(f, mass, blocked3[j], 0);
+}
+
 // The layout of the bodies [0, n): flat if all have the mass m[0] (the same bits); for
 // FlatBlocked, fills blocked3[3 i + k] = bit k of blocked[i].
 Layout chunkLayout(std::size_t n, const double* m, const std::uint8_t* blocked,

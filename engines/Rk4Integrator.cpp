@@ -46,9 +46,7 @@ stageLoop(std::size_t n, double next, double h6, const double* __restrict f0,
   else {
     const double mass = m[0];
     for (std::size_t j = 0; j < 3 * n; ++j)
-      update(j, [=](double fj) {
-        return L == Layout::Flat ? fj / mass : acceleration(fj, mass, blocked3[j], 0);
-      });
+      update(j, [=](double fj) { return flatAcceleration<L>(fj, mass, blocked3, j); });
   }
 }
 } // namespace

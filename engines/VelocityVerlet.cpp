@@ -27,8 +27,7 @@ kick(std::size_t n, double half, double h, const double* __restrict f, const dou
         update(3 * i + k, acceleration(f[3 * i + k], m[i], blocked[i], k));
   else {
     const double mass = m[0];
-    for (std::size_t j = 0; j < 3 * n; ++j)
-      update(j, L == Layout::Flat ? f[j] / mass : acceleration(f[j], mass, blocked3[j], 0));
+    for (std::size_t j = 0; j < 3 * n; ++j) update(j, flatAcceleration<L>(f[j], mass, blocked3, j));
   }
 }
 
